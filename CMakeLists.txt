@@ -18,9 +18,30 @@ set(PYROCRACK_CACHE_DIR "$ENV{HOME}/.cache/pyrocrack" CACHE PATH "Cache for LAMM
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (4 Feb 2025 or newer); empty: fetch the pinned one")
 set(LAMMPS_BUILD_DIR "" CACHE PATH "Existing LAMMPS CMake build (shared library, MPI, PLUGIN); empty: build one")
 
-if(NOT LAMMPS_BUILD_DIR)
-  execute_process(
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cmake/build-lammps.sh ${PYROCRACK_CACHE_DIR} ${LAMMPS_SOURCE_DIR}
+# -DPYROCRACK_COMPILED_IN=ON: the styles compiled into LAMMPS (cmake/build-lammps.sh puts them
+# in a package folder src/PYROCRACK of a copy of the tree) instead of loaded as a plugin; the
+# whole suite then runs against that LAMMPS (README, "Compiling the styles into LAMMPS").
+option(PYROCRACK_COMPILED_IN "Test the styles compiled into LAMMPS instead of the plugin" OFF)
+set(PYROCRACK_PACKAGE_ARGUMENT "")
+if(PYROCRACK_COMPILED_IN)
+  set(PYROCRACK_PACKAGE_ARGUMENT --package ${CMAKE_CURRENT_SOURCE_DIR}/src)
+endif()
+
+# The script runs at every configure (a cached build answers at once); what it chose is cached
+# as LAMMPS_BUILD_DIR and LAMMPS_SOURCE_DIR (tools read them from CMakeCache.txt), what the user
+# gave is kept apart, so that a reconfigure asks the script again.
+if(NOT DEFINED CACHE{PYROCRACK_LAMMPS_BUILT_HERE})
+  if(LAMMPS_BUILD_DIR)
+    set(PYROCRACK_LAMMPS_BUILT_HERE OFF CACHE INTERNAL "")
+  else()
+    set(PYROCRACK_LAMMPS_BUILT_HERE ON CACHE INTERNAL "")
+  endif()
+  set(PYROCRACK_LAMMPS_GIVEN_SOURCE "${LAMMPS_SOURCE_DIR}" CACHE INTERNAL "")
+endif()
+set(PYROCRACK_BUILD_LAMMPS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/build-lammps.sh
+    ${PYROCRACK_PACKAGE_ARGUMENT} ${PYROCRACK_CACHE_DIR} ${PYROCRACK_LAMMPS_GIVEN_SOURCE})
+if(PYROCRACK_LAMMPS_BUILT_HERE)
+  execute_process(COMMAND ${PYROCRACK_BUILD_LAMMPS}
     OUTPUT_VARIABLE lammps_build_out RESULT_VARIABLE lammps_build_rc)
   if(NOT lammps_build_rc EQUAL 0)
     message(FATAL_ERROR "Building LAMMPS failed (cmake/build-lammps.sh exit ${lammps_build_rc})")
@@ -28,6 +49,8 @@ if(NOT LAMMPS_BUILD_DIR)
   string(STRIP "${lammps_build_out}" lammps_build_out)
   string(REGEX REPLACE ".*\n" "" lammps_build_dir "${lammps_build_out}")
   set(LAMMPS_BUILD_DIR ${lammps_build_dir} CACHE PATH "Existing LAMMPS CMake build" FORCE)
+  unset(LAMMPS_SOURCE_DIR CACHE)
+  set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree")
 endif()
 if(NOT LAMMPS_SOURCE_DIR)
   if(NOT EXISTS ${LAMMPS_BUILD_DIR}/.source-dir)
@@ -66,6 +89,10 @@ set_target_properties(lammps PROPERTIES
 option(PYROCRACK_SANITIZE "Build the plugin and the tests with ASan and UBSan" OFF)
 set(PYROCRACK_LMP_ENVIRONMENT "")
 set(PYROCRACK_TEST_ENVIRONMENT "")
+if(PYROCRACK_SANITIZE AND PYROCRACK_COMPILED_IN)
+  message(FATAL_ERROR "PYROCRACK_SANITIZE needs the plugin: LAMMPS with the styles compiled in is "
+    "built without the sanitizers; turn PYROCRACK_COMPILED_IN off")
+endif()
 if(PYROCRACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
@@ -103,17 +130,39 @@ function(pyrocrack_module name)
   target_link_libraries(${name} PRIVATE lammps ${CMAKE_DL_LIBS})
 endfunction()
 
-pyrocrack_module(pyrocrackstyles SOURCES
-  src/pyrocrack_styles.cpp
-  src/bond_spring_weibull.cpp
-  src/fix_gear.cpp
-  src/compute_crack_cluster.cpp)
-pyrocrack_module(pyrocrackplugin SOURCES src/pyrocrackplugin.cpp)
-add_dependencies(pyrocrackplugin pyrocrackstyles)
-
-# build/bin/lmp: the LAMMPS binary with this package's plugin auto-loaded
 set(LAMMPS_BINARY ${LAMMPS_BUILD_DIR}/lmp)
-set(PYROCRACK_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib)
+if(PYROCRACK_COMPILED_IN)
+  # the styles are LAMMPS's own: no plugin; a build of this project brings the compiled-in
+  # LAMMPS up to date with src/ first (cmake/build-lammps.sh copies what changed, then builds)
+  set(PYROCRACK_PLUGIN_DIR "")
+  if(PYROCRACK_LAMMPS_BUILT_HERE)
+    add_custom_target(lammps_with_pyrocrack ALL COMMAND ${PYROCRACK_BUILD_LAMMPS} > /dev/null
+      COMMENT "Bringing LAMMPS with the styles compiled in up to date with src/" VERBATIM)
+  endif()
+else()
+  pyrocrack_module(pyrocrackstyles SOURCES
+    src/pyrocrack_styles.cpp
+    src/bond_spring_weibull.cpp
+    src/fix_gear.cpp
+    src/compute_crack_cluster.cpp)
+  pyrocrack_module(pyrocrackplugin SOURCES src/pyrocrackplugin.cpp)
+  add_dependencies(pyrocrackplugin pyrocrackstyles)
+  set(PYROCRACK_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib)
+  set(PYROCRACK_LMP_ENVIRONMENT "LAMMPS_PLUGIN_PATH=\"${PYROCRACK_PLUGIN_DIR}\${LAMMPS_PLUGIN_PATH:+:\$LAMMPS_PLUGIN_PATH}\"
+export LAMMPS_PLUGIN_PATH
+${PYROCRACK_LMP_ENVIRONMENT}")
+endif()
+
+# a target that runs LAMMPS with the package's styles waits for them
+function(pyrocrack_needs_lammps target)
+  if(TARGET pyrocrackplugin)
+    add_dependencies(${target} pyrocrackplugin)
+  elseif(TARGET lammps_with_pyrocrack)
+    add_dependencies(${target} lammps_with_pyrocrack)
+  endif()
+endfunction()
+
+# build/bin/lmp: the LAMMPS binary with this package's styles (the plugin auto-loaded)
 configure_file(cmake/lmp.in ${CMAKE_BINARY_DIR}/bin/lmp @ONLY FILE_PERMISSIONS
   OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
@@ -127,6 +176,13 @@ configure_file(cmake/pyrocrack.in ${CMAKE_BINARY_DIR}/bin/pyrocrack @ONLY FILE_P
   OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 
 # ---------------------------------------------------------------------------------------------
+# every test of a compiled-in build carries the label `compiled` (CI: ctest -L compiled)
+function(pyrocrack_label_compiled_tests)
+  if(PYROCRACK_COMPILED_IN)
+    get_property(tests DIRECTORY PROPERTY TESTS)
+    set_property(TEST ${tests} APPEND PROPERTY LABELS compiled)
+  endif()
+endfunction()
 enable_testing()
 add_subdirectory(unittest)
 add_test(NAME tools.pytest
@@ -141,14 +197,23 @@ add_test(NAME lmp.info_styles
 set_tests_properties(lmp.info_styles PROPERTIES
   PASS_REGULAR_EXPRESSION "spring/weibull.*gear.*crack/cluster")
 
-# the plain LAMMPS binary (no wrapper, no LAMMPS_PLUGIN_PATH) takes the plugin by `plugin load`
-add_test(NAME lmp.plugin_load
-  COMMAND ${LAMMPS_BINARY} -in ${CMAKE_CURRENT_SOURCE_DIR}/unittest/in.plugin_load
-          -var plugin $<TARGET_FILE:pyrocrackplugin> -log none -nocite)
-if(PYROCRACK_SANITIZE)
-  set(plugin_load_environment "LAMMPS_PLUGIN_PATH=;LD_PRELOAD=${preload};${PYROCRACK_TEST_ENVIRONMENT}")
+if(PYROCRACK_COMPILED_IN)
+  # `lmp -h` lists the styles LAMMPS was compiled with, the package among its packages
+  add_test(NAME lmp.help_styles COMMAND ${LAMMPS_BINARY} -h)
+  set_tests_properties(lmp.help_styles PROPERTIES PASS_REGULAR_EXPRESSION
+    "Installed packages:[^*]*[ \n]PYROCRACK[ \n].*Bond styles:[^*]*[ \n]spring/weibull[ \n].*Fix styles[^*]*[ \n]gear[ \n].*Compute styles:[^*]*[ \n]crack/cluster[ \n]")
 else()
-  set(plugin_load_environment "LAMMPS_PLUGIN_PATH=")
+  # the plain LAMMPS binary (no wrapper, no LAMMPS_PLUGIN_PATH) takes the plugin by `plugin load`
+  add_test(NAME lmp.plugin_load
+    COMMAND ${LAMMPS_BINARY} -in ${CMAKE_CURRENT_SOURCE_DIR}/unittest/in.plugin_load
+            -var plugin $<TARGET_FILE:pyrocrackplugin> -log none -nocite)
+  if(PYROCRACK_SANITIZE)
+    set(plugin_load_environment "LAMMPS_PLUGIN_PATH=;LD_PRELOAD=${preload};${PYROCRACK_TEST_ENVIRONMENT}")
+  else()
+    set(plugin_load_environment "LAMMPS_PLUGIN_PATH=")
+  endif()
+  set_tests_properties(lmp.plugin_load PROPERTIES ENVIRONMENT "${plugin_load_environment}"
+    PASS_REGULAR_EXPRESSION "bond style plugin spring/weibull.*fix style plugin gear.*compute style plugin crack/cluster")
 endif()
-set_tests_properties(lmp.plugin_load PROPERTIES ENVIRONMENT "${plugin_load_environment}"
-  PASS_REGULAR_EXPRESSION "bond style plugin spring/weibull.*fix style plugin gear.*compute style plugin crack/cluster")
+
+pyrocrack_label_compiled_tests()

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 
 # GoogleTest main that brings MPI up and down around the tests (LAMMPS needs MPI_Init).
 add_library(pyrocrack_gtest_mpi_main STATIC main_mpi.cpp)
-target_link_libraries(pyrocrack_gtest_mpi_main PUBLIC GTest::gtest MPI::MPI_CXX)
+target_link_libraries(pyrocrack_gtest_mpi_main PUBLIC GTest::gmock MPI::MPI_CXX)
 
 # Tests of the LAMMPS-free physics headers in src/ (pyrocrack_*.h): no LAMMPS at all.
 function(pyrocrack_physics_test name)
@@ -12,15 +12,22 @@ function(pyrocrack_physics_test name)
   add_test(NAME physics.${name} COMMAND ${name})
 endfunction()
 
-# Tests that create LAMMPS instances through the C++ API and load the plugin.
+# Tests that create LAMMPS instances through the C++ API and load the plugin (none to load when
+# the styles are compiled into LAMMPS: PYROCRACK_PLUGIN is empty).
+if(TARGET pyrocrackplugin)
+  set(pyrocrack_plugin_file $<TARGET_FILE:pyrocrackplugin>)
+else()
+  set(pyrocrack_plugin_file "")
+endif()
 function(pyrocrack_lammps_test name)
   add_executable(${name} ${ARGN})
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}
+                                             ${LAMMPS_SOURCE_DIR}/unittest)
   target_compile_definitions(${name} PRIVATE ${LAMMPS_SIZES_DEFINITION}
-    PYROCRACK_PLUGIN="$<TARGET_FILE:pyrocrackplugin>"
+    PYROCRACK_PLUGIN="${pyrocrack_plugin_file}"
     PYROCRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE lammps pyrocrack_gtest_mpi_main)
-  add_dependencies(${name} pyrocrackplugin)
+  pyrocrack_needs_lammps(${name})
   set(workdir ${CMAKE_CURRENT_BINARY_DIR}/rundirs/${name})
   file(MAKE_DIRECTORY ${workdir})
   add_test(NAME lammps.${name} COMMAND ${name} WORKING_DIRECTORY ${workdir})
@@ -39,20 +46,22 @@ function(pyrocrack_mpi_test name script)
     PROCESSORS 2)
 endfunction()
 
-# Plugins that claim another LAMMPS version or integer sizes: loading them must be refused.
-pyrocrack_module(pyrocrackplugin_wrong_version SOURCES ${PROJECT_SOURCE_DIR}/src/pyrocrackplugin.cpp
-  DEFINITIONS PYROCRACK_BUILT_FOR_VERSION="1 Jan 2000")
-pyrocrack_module(pyrocrackplugin_bigbig SOURCES ${PROJECT_SOURCE_DIR}/src/pyrocrackplugin.cpp
-  SIZES LAMMPS_BIGBIG)
-set_target_properties(pyrocrackplugin_wrong_version pyrocrackplugin_bigbig PROPERTIES
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mismatched)
+# The plugin loader refuses plugins that claim another LAMMPS version or integer sizes.
+if(TARGET pyrocrackplugin)
+  pyrocrack_module(pyrocrackplugin_wrong_version SOURCES ${PROJECT_SOURCE_DIR}/src/pyrocrackplugin.cpp
+    DEFINITIONS PYROCRACK_BUILT_FOR_VERSION="1 Jan 2000")
+  pyrocrack_module(pyrocrackplugin_bigbig SOURCES ${PROJECT_SOURCE_DIR}/src/pyrocrackplugin.cpp
+    SIZES LAMMPS_BIGBIG)
+  set_target_properties(pyrocrackplugin_wrong_version pyrocrackplugin_bigbig PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mismatched)
 
-pyrocrack_lammps_test(test_plugin test_plugin.cpp)
-target_compile_definitions(test_plugin PRIVATE
-  WRONG_VERSION_PLUGIN="$<TARGET_FILE:pyrocrackplugin_wrong_version>"
-  BIGBIG_PLUGIN="$<TARGET_FILE:pyrocrackplugin_bigbig>")
-target_include_directories(test_plugin PRIVATE ${LAMMPS_SOURCE_DIR}/src/PLUGIN)
-add_dependencies(test_plugin pyrocrackplugin_wrong_version pyrocrackplugin_bigbig)
+  pyrocrack_lammps_test(test_plugin test_plugin.cpp)
+  target_compile_definitions(test_plugin PRIVATE
+    WRONG_VERSION_PLUGIN="$<TARGET_FILE:pyrocrackplugin_wrong_version>"
+    BIGBIG_PLUGIN="$<TARGET_FILE:pyrocrackplugin_bigbig>")
+  target_include_directories(test_plugin PRIVATE ${LAMMPS_SOURCE_DIR}/src/PLUGIN)
+  add_dependencies(test_plugin pyrocrackplugin_wrong_version pyrocrackplugin_bigbig)
+endif()
 
 file(GLOB test_cmake_parts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 foreach(part ${test_cmake_parts})
@@ -75,11 +84,14 @@ endif()
 # valgrind memcheck on the deck with all three styles: no error from the package (valgrind is on
 # every machine of this project; the test is labelled so that `ctest -LE memcheck` skips it)
 find_program(PYROCRACK_VALGRIND valgrind)
-if(PYROCRACK_VALGRIND AND NOT PYROCRACK_SANITIZE)    # valgrind and ASan exclude each other
+# (on the plugin: valgrind tells the package's frames by the plugin's file names)
+if(PYROCRACK_VALGRIND AND NOT PYROCRACK_SANITIZE AND NOT PYROCRACK_COMPILED_IN)    # valgrind and ASan exclude each other
   add_test(NAME memcheck.styles
     COMMAND ${PYROCRACK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/memcheck/test_memcheck.py
             ${LAMMPS_BINARY} ${PYROCRACK_PLUGIN_DIR} ${PROJECT_SOURCE_DIR}/examples/notched/in.notched)
   set_tests_properties(memcheck.styles PROPERTIES LABELS memcheck TIMEOUT 600)
-else()
+elseif(NOT PYROCRACK_VALGRIND)
   message(WARNING "valgrind not found: the memcheck.styles test is not defined")
 endif()
+
+pyrocrack_label_compiled_tests()

@@ -1,44 +1,39 @@
-// Shared GoogleTest fixture: a LAMMPS instance with the PYROCRACK plugin loaded.
+// Shared GoogleTest fixture: LAMMPS's own LAMMPSTest (unittest/testing/core.h of the tree built
+// against: the instance, command(), HIDE_OUTPUT) with the PYROCRACK styles: the plugin loaded, or
+// nothing to load when they are compiled into LAMMPS and PYROCRACK_PLUGIN is empty.
 #ifndef PYROCRACK_LAMMPS_TEST_H
 #define PYROCRACK_LAMMPS_TEST_H
 
-#include "exceptions.h"
-#include "input.h"
-#include "lammps.h"
-#include "variable.h"
+#include "testing/core.h"
 
-#include <gtest/gtest.h>
 #include <mpi.h>
 
 #include <regex>
 #include <sstream>
 #include <string>
-#include <vector>
 
-class LammpsTest : public ::testing::Test {
+class LammpsTest : public LAMMPSTest {
  protected:
-  LAMMPS_NS::LAMMPS *lmp = nullptr;
+  bool load_plugin = true;
 
-  void SetUp() override { open(); }
-  void TearDown() override { close(); }
+  LammpsTest()
+  {
+    testbinary = "PyrocrackTest";
+    args = {"-log", "none", "-echo", "none", "-screen", "none", "-nocite"};
+  }
 
-  void open(bool load_plugin = true)
+  void InitSystem() override
   {
-    close();
-    std::vector<const char *> args = {"test", "-log", "none", "-echo", "none", "-screen", "none",
-                                      "-nocite"};
-    lmp = new LAMMPS_NS::LAMMPS((int) args.size(), (char **) args.data(), MPI_COMM_WORLD);
-    if (load_plugin) command(std::string("plugin load ") + PYROCRACK_PLUGIN);
+    if (load_plugin && *PYROCRACK_PLUGIN) command(std::string("plugin load ") + PYROCRACK_PLUGIN);
   }
-  void close()
-  {
-    delete lmp;
-    lmp = nullptr;
-  }
+
   // a fresh instance, e.g. before read_restart
-  void reopen() { open(true); }
+  void reopen()
+  {
+    TearDown();
+    SetUp();
+  }
 
-  void command(const std::string &line) { lmp->input->one(line); }
   // one command per line; unlike the library interface, an error propagates as an exception
   void commands(const std::string &block)
   {
@@ -81,7 +76,7 @@ class LammpsTest : public ::testing::Test {
   double evaluate(const std::string &expression)
   {
     command("variable pyrocrack_test_eval equal " + expression);
-    return lmp->input->variable->compute_equal("v_pyrocrack_test_eval");
+    return get_variable_value("pyrocrack_test_eval");
   }
 };
 

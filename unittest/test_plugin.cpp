@@ -14,7 +14,7 @@ using namespace LAMMPS_NS;
 namespace {
 class PluginTest : public LammpsTest {
  protected:
-  void SetUp() override { open(false); }
+  PluginTest() { load_plugin = false; }
 };
 
 bool plugin_registered(const char *style, const char *name)

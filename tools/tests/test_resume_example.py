@@ -108,5 +108,8 @@ def test_version_names_lammps_and_the_plugin_files(lmp, build):
     version = ensemble.lammps_version(lmp)
     assert version["lammps"].startswith("LAMMPS (")
     plugin = build / "lib" / "pyrocrackplugin.so"
+    if "PYROCRACK_COMPILED_IN:BOOL=ON" in (build / "CMakeCache.txt").read_text():
+        assert version["plugins"] == {}    # the styles are LAMMPS's: known by its banner only
+        return
     assert version["plugins"]["pyrocrackplugin.so"] == ensemble.sha256(plugin)
     assert "pyrocrackstyles.so" in version["plugins"]
