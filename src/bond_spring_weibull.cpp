@@ -67,8 +67,6 @@ BondSpringWeibull::BondSpringWeibull(LAMMPS *_lmp) :
     threshold_list_stamp(-1), thresholds_stale(1), kernel_law(nullptr)
 {
   if (lmp->citeme) lmp->citeme->add(cite_pyrocrack);
-  writedata = 1;
-  reinitflag = 1;
   single_extra = 2;
   svector = new double[single_extra];
   comm_reverse = 1;

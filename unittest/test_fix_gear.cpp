@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -456,4 +458,34 @@ TEST_F(FixGearTest, TimestepPastTheLatticeLimitIsAnError)
     EXPECT_GT(growth(args + " stability warn", 1.02 * damped), 1e6) << law_name(law);
     EXPECT_LT(growth(args, 0.98 * damped), 10.0) << law_name(law);
   }
+}
+
+// From 90 % of the undamped limit the fix warns (damping lowers the limit, and fix gear cannot
+// see the damping of other fixes); below, it only reports the limit.
+TEST_F(FixGearTest, TimestepNearTheLatticeLimitIsAWarning)
+{
+  const double omega = std::sqrt(6 * 100.0);
+  const double limit = (double) gear::stability_limit(4, gear::ForceLaw::position, 0.0L) / omega;
+  auto log_of_setup = [&](double fraction) {
+    triangular_lattice("p p p", "0 6 0 3 -0.5 0.5", 2, 2026,
+                       "bond_coeff 1 spring 100 1e6 4 1 0.4 broken 2\n"
+                       "bond_coeff 2 contact 100 0.4");
+    command("fix int all gear");
+    command(fmt::format("timestep {:.17g}", fraction * limit));
+    command("log near_limit.log");
+    command("run 0");
+    command("log none");
+    std::ifstream file("near_limit.log");
+    return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+  };
+  const std::string warned = log_of_setup(0.95);
+  EXPECT_TRUE(std::regex_search(
+      warned, std::regex(fmt::format("WARNING: Fix gear int: timestep .* is 95 % of the undamped "
+                                     "stability limit {:.6g} of the order 4 scheme",
+                                     limit))))
+      << warned;
+  const std::string quiet = log_of_setup(0.85);
+  EXPECT_TRUE(std::regex_search(quiet, std::regex("Fix gear int: order 4 c0 position is stable")))
+      << quiet;
+  EXPECT_EQ(quiet.find("WARNING: Fix gear"), std::string::npos) << quiet;
 }
