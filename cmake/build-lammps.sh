@@ -70,6 +70,19 @@ sync_package() {
   done
 }
 
+# the incremental build after a sync; its log is shown only when it fails (a submake of this
+# project's build: not its jobserver, LAMMPS's own parallel build)
+update_package_build() {
+  local log="$build/package-update.log"
+  if ! env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL cmake --build "$build" -j "$(nproc)" > "$log" 2>&1; then
+    tail -n 40 "$log" >&2
+    echo "build-lammps: updating $build with the package failed (log: $log)" >&2
+    exit 1
+  fi
+  grep -q "Building CXX" "$log" && echo "build-lammps: rebuilt $build with the changed package sources" >&2
+  return 0
+}
+
 if [ -n "$package_src" ]; then
   package_src=$(cd "$package_src" && pwd)
   [ -n "$(package_sources)" ] || { echo "build-lammps: no style sources in $package_src" >&2; exit 1; }
@@ -89,8 +102,7 @@ flock 9    # one build at a time per build folder (two checkouts may share the c
 
 if [ -n "$package_src" ]; then sync_package "$src/src/PYROCRACK"; fi
 if [ -x "$build/lmp" ] && [ -f "$build/liblammps.so" ] && [ -f "$build/.complete" ]; then
-  # (a submake of this project's build: not its jobserver, LAMMPS's own parallel build)
-  if [ -n "$package_src" ]; then env -u MAKEFLAGS -u MFLAGS -u MAKELEVEL cmake --build "$build" -j "$(nproc)" >&2; fi
+  if [ -n "$package_src" ]; then update_package_build; fi
   echo "$build"
   exit 0
 fi
