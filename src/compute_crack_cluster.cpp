@@ -499,9 +499,13 @@ std::array<double, 2> ComputeCrackCluster::count_network_pieces(const crack::Loc
 {
   const int nvertex = (int) lattice.vertex_owned.size();
   const int *mask = atom->mask;
-  std::vector<char> member(nvertex), intact(lattice.edges.size());
-  std::vector<crack::Key> tag(nvertex);
-  std::vector<unsigned> sides(nvertex);
+  auto &member = work.member, &intact = work.intact;
+  auto &tag = work.tag;
+  auto &sides = work.vertex_sides;
+  member.resize(nvertex);
+  intact.resize(lattice.edges.size());
+  tag.resize(nvertex);
+  sides.resize(nvertex);
   for (int v = 0; v < nvertex; ++v) {
     member[v] = (mask[v] & groupbit) != 0;
     tag[v] = atom->tag[v];
@@ -509,7 +513,7 @@ std::array<double, 2> ComputeCrackCluster::count_network_pieces(const crack::Loc
   }
   for (std::size_t e = 0; e < lattice.edges.size(); ++e)
     intact[e] = edge_type[e] > 0 && edge_class[edge_type[e]] == MATRIX;
-  const auto local = crack::find_network_pieces(lattice, intact, member, tag, sides);
+  const auto &local = work.network.network_pieces(lattice, intact, member, tag, sides);
   const auto merged = merge_across_ranks(local);
 
   const auto tally = [](const crack::Piece &piece, double *counts) {
@@ -540,15 +544,14 @@ void ComputeCrackCluster::analyse()
                maxtag);
 
   gather_ghost_bonds();
-  std::vector<int> edge_type;
-  crack::LocalLattice lattice = build_lattice(maxtag, edge_type);
+  crack::LocalLattice &lattice = work.lattice;
+  build_lattice(maxtag, lattice, work.edge_type);
 
   double sums[NSUMS] = {0.0};
   double maxes[NMAXES] = {0.0, -NO_CRACK, -NO_CRACK};
-  std::vector<double> ymid;
-  measure_owned_springs(lattice, edge_type, ymid, sums);
+  measure_owned_springs(lattice, work.edge_type, work.ymid, sums);
 
-  const auto local = crack::find_pieces(lattice);
+  const auto &local = work.cracks.crack_pieces(lattice);
   const auto merged = merge_across_ranks(local);
   // a piece that does not cross to another rank is a whole crack
   for (std::size_t p = 0; p < local.pieces.size(); ++p)
@@ -561,8 +564,8 @@ void ComputeCrackCluster::analyse()
   // the crossing cracks are known alike on every rank: add them once, after the reduction
   for (const auto &c : merged.cracks) tally_crack(c, total, maxima);
 
-  fill_global_vector(total, maxima, count_network_pieces(lattice, edge_type));
-  fill_local_rows(lattice, local, merged, ymid);
+  fill_global_vector(total, maxima, count_network_pieces(lattice, work.edge_type));
+  fill_local_rows(lattice, local, merged, work.ymid);
 }
 
 /* ----------------------------------------------------------------------
@@ -590,14 +593,15 @@ void ComputeCrackCluster::gather_ghost_bonds()
    bond type
 ------------------------------------------------------------------------- */
 
-crack::LocalLattice ComputeCrackCluster::build_lattice(bigint maxtag,
-                                                       std::vector<int> &edge_type) const
+void ComputeCrackCluster::build_lattice(bigint maxtag, crack::LocalLattice &lattice,
+                                        std::vector<int> &edge_type) const
 {
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const tagint *tag = atom->tag;
   const int *mask = atom->mask;
-  crack::LocalLattice lattice;
+  lattice.clear();
+  edge_type.clear();
   lattice.join_rhombus = join_rhombus;
   lattice.vertex_owned.resize(nall);
   for (int i = 0; i < nall; ++i) lattice.vertex_owned[i] = i < nlocal;
@@ -626,7 +630,6 @@ crack::LocalLattice ComputeCrackCluster::build_lattice(bigint maxtag,
       edge_type.push_back(type);
     }
   }
-  return lattice;
 }
 
 /* ----------------------------------------------------------------------
@@ -812,7 +815,9 @@ void ComputeCrackCluster::fill_local_rows(const crack::LocalLattice &lattice,
   for (int e = 0; e < nedge; ++e)
     if (local.piece_of_edge[e] >= 0) ++nlocal_rows;
   if (nlocal_rows > maxlocal) {
-    maxlocal = nlocal_rows;
+    // with room to grow: cracks grow by a few springs per analysis, and a fresh allocation of
+    // this size costs its pages anew each time
+    maxlocal = nlocal_rows + nlocal_rows / 4 + 64;
     memory->destroy(local_rows);
     memory->create(local_rows, maxlocal, NLOCAL_COLS, "crack/cluster:local_rows");
   }
@@ -900,5 +905,13 @@ double ComputeCrackCluster::memory_usage()
   return (double) nmax *
       (4.0 * sizeof(double) + sizeof(int) + maxbond * (sizeof(tagint) + sizeof(int))) +
       (double) maxlocal * NLOCAL_COLS * sizeof(double) +
-      (double) crack_atoms.capacity() * sizeof(int);
+      (double) crack_atoms.capacity() * sizeof(int) + work.memory_usage();
+}
+
+double ComputeCrackCluster::Workspace::memory_usage() const
+{
+  using crack::bytes_of;
+  return lattice.memory_usage() + bytes_of(edge_type) + bytes_of(ymid) + cracks.memory_usage() +
+      network.memory_usage() + bytes_of(member) + bytes_of(intact) + bytes_of(tag) +
+      bytes_of(vertex_sides);
 }

@@ -96,6 +96,18 @@ class ComputeCrackCluster : public Compute {
   double **local_rows;
   int nlocal_rows;
 
+  // what an analysis builds, kept between analyses so that their memory is reused
+  struct Workspace {
+    pyrocrack::crack::LocalLattice lattice;
+    std::vector<int> edge_type;    // per edge: its bond type
+    std::vector<double> ymid;      // per owned crack edge: y of its midpoint
+    pyrocrack::crack::PieceFinder cracks, network;
+    std::vector<char> member, intact;    // per vertex, per edge (the strict check)
+    std::vector<pyrocrack::crack::Key> tag;
+    std::vector<unsigned> vertex_sides;
+    double memory_usage() const;
+  } work;
+
   void parse_types(int &iarg, int narg, char **arg, std::vector<char> &listed, const char *what);
   bool is_keyword(const char *word) const;
   unsigned boundary_rows_of(int mask) const;
@@ -105,7 +117,8 @@ class ComputeCrackCluster : public Compute {
   void grow_peratom();
   void analyse();
   void gather_ghost_bonds();
-  pyrocrack::crack::LocalLattice build_lattice(bigint maxtag, std::vector<int> &edge_type) const;
+  void build_lattice(bigint maxtag, pyrocrack::crack::LocalLattice &lattice,
+                     std::vector<int> &edge_type) const;
   void measure_owned_springs(pyrocrack::crack::LocalLattice &lattice,
                              const std::vector<int> &edge_type, std::vector<double> &ymid,
                              double *sums) const;

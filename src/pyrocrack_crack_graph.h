@@ -96,11 +96,23 @@ inline bool is_open(unsigned sides, unsigned outside)
   return (sides & outside) != 0;
 }
 
+// bytes a vector holds (its capacity), for memory_usage()
+template <class T> double bytes_of(const std::vector<T> &v)
+{
+  return (double) v.capacity() * sizeof(T);
+}
+
 // Union-find whose root is always the smallest index of a set: callers that number their
 // elements in key order get the smallest key of a crack as its root without extra bookkeeping.
 class UnionFind {
  public:
-  explicit UnionFind(std::size_t n = 0) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+  explicit UnionFind(std::size_t n = 0) { reset(n); }
+  // n singletons again, in the storage of the last use
+  void reset(std::size_t n)
+  {
+    parent.resize(n);
+    std::iota(parent.begin(), parent.end(), 0);
+  }
   int find(int i)
   {
     while (parent[i] != i) {
@@ -119,6 +131,7 @@ class UnionFind {
       parent[a] = b;
   }
   std::size_t size() const { return parent.size(); }
+  double memory_usage() const { return bytes_of(parent); }
 
  private:
   std::vector<int> parent;
@@ -130,15 +143,20 @@ using Edge = std::array<int, 2>;
 // an edge come from the topology alone and survive any deformation of the lattice.
 class Adjacency {
  public:
-  Adjacency(int nvertex, const std::vector<Edge> &edges) : start(nvertex + 1, 0)
+  Adjacency() = default;
+  Adjacency(int nvertex, const std::vector<Edge> &edges) { rebuild(nvertex, edges); }
+
+  // the lists of another lattice, in the storage of the last one
+  void rebuild(int nvertex, const std::vector<Edge> &edges)
   {
+    start.assign(nvertex + 1, 0);
     for (const auto &e : edges) {
       ++start[e[0] + 1];
       ++start[e[1] + 1];
     }
     std::partial_sum(start.begin(), start.end(), start.begin());
     neighbours.resize(start.back());
-    std::vector<int> fill(start.begin(), start.end() - 1);
+    fill.assign(start.begin(), start.end() - 1);
     for (int id = 0; id < (int) edges.size(); ++id) {
       neighbours[fill[edges[id][0]]++] = {edges[id][1], id};
       neighbours[fill[edges[id][1]]++] = {edges[id][0], id};
@@ -146,6 +164,8 @@ class Adjacency {
     for (int v = 0; v < nvertex; ++v)
       std::sort(neighbours.begin() + start[v], neighbours.begin() + start[v + 1]);
   }
+
+  double memory_usage() const { return bytes_of(start) + bytes_of(neighbours) + bytes_of(fill); }
 
   // f(edge id of ik, edge id of jk) for every vertex k bonded to both i and j
   template <class F> void for_each_triangle(int i, int j, F &&f) const
@@ -168,6 +188,7 @@ class Adjacency {
  private:
   std::vector<int> start;
   std::vector<std::pair<int, int>> neighbours;    // (vertex, edge id), sorted by vertex
+  std::vector<int> fill;                          // where the next neighbour of a vertex goes
 };
 
 // A crack that ends in a triangle (its only broken side) continues in the triangle across the
@@ -257,6 +278,22 @@ struct LocalLattice {
   std::vector<unsigned> reaches;
   // join rhombus: two crack tips one intact spring apart are one crack (join_tip_across)
   bool join_rhombus = false;
+
+  double memory_usage() const
+  {
+    return bytes_of(vertex_owned) + bytes_of(edges) + bytes_of(keys) + bytes_of(crack) +
+        bytes_of(owned) + bytes_of(area) + bytes_of(xmid) + bytes_of(sides) + bytes_of(reaches);
+  }
+
+  // empty, keeping the storage for the next analysis
+  void clear()
+  {
+    for (auto *v : {&vertex_owned, &crack, &owned}) v->clear();
+    for (auto *v : {&area, &xmid}) v->clear();
+    for (auto *v : {&sides, &reaches}) v->clear();
+    edges.clear();
+    keys.clear();
+  }
 };
 
 struct LocalPieces {
@@ -264,6 +301,19 @@ struct LocalPieces {
   std::vector<char> crosses;         // per piece: may continue on another rank
   std::vector<int> piece_of_edge;    // per edge: index into pieces, -1 if none
   std::vector<Link> links;           // the springs through which crossing pieces may continue
+
+  double memory_usage() const
+  {
+    return bytes_of(pieces) + bytes_of(crosses) + bytes_of(piece_of_edge) + bytes_of(links);
+  }
+
+  void clear()
+  {
+    pieces.clear();
+    crosses.clear();
+    piece_of_edge.clear();
+    links.clear();
+  }
 };
 
 // What one rank contributes to the all-gather before merge_pieces(): only the pieces that may
@@ -305,6 +355,27 @@ inline const double *unpack_crossing_pieces(const double *buf, std::vector<Piece
   return buf;
 }
 
+// Finds the pieces of a lattice, keeping its working storage (and the result, valid until the
+// next call) between calls: an analysis every few steps of a 10^6-atom lattice then reuses its
+// memory instead of taking fresh pages from the system each time (2.3x the cost at 10^6 atoms,
+// docs/benchmarks.md).
+class PieceFinder {
+ public:
+  const LocalPieces &crack_pieces(const LocalLattice &lat);
+  const LocalPieces &network_pieces(const LocalLattice &lat, const std::vector<char> &intact,
+                                    const std::vector<char> &member, const std::vector<Key> &tag,
+                                    const std::vector<unsigned> &vertex_sides);
+  double memory_usage() const;
+
+ private:
+  Adjacency adjacency;
+  UnionFind sets;
+  std::vector<char> link;    // per edge (cracks) or per vertex (network): links to other ranks
+  std::vector<unsigned> reached;
+  std::vector<int> piece_of_root;
+  LocalPieces local;
+};
+
 // The cracks one rank can close on its own springs, and the links for merge_pieces().
 // Only triangles on owned crack springs are visited; those are complete locally because a
 // spring is owned where one of its atoms is, and all three atoms of its triangles are bonded to
@@ -313,13 +384,13 @@ inline const double *unpack_crossing_pieces(const double *buf, std::vector<Piece
 // met as foreign. So linking the owned crack springs with an atom owned elsewhere and the foreign
 // crack springs that were joined gives both sides a link on a common spring, and
 // merge_pieces() joins them. Links grow with the springs at subdomain boundaries.
-inline LocalPieces find_pieces(const LocalLattice &lat)
+inline const LocalPieces &PieceFinder::crack_pieces(const LocalLattice &lat)
 {
   const int nedge = (int) lat.edges.size();
-  const Adjacency adjacency((int) lat.vertex_owned.size(), lat.edges);
-  UnionFind sets(nedge);
-  std::vector<char> link(nedge, 0);
-  std::vector<unsigned> reached(nedge, 0u);
+  adjacency.rebuild((int) lat.vertex_owned.size(), lat.edges);
+  sets.reset(nedge);
+  link.assign(nedge, 0);
+  reached.assign(nedge, 0u);
   for (int e = 0; e < nedge; ++e) {
     if (!lat.crack[e] || !lat.owned[e]) continue;
     const int i = lat.edges[e][0], j = lat.edges[e][1];
@@ -340,9 +411,9 @@ inline LocalPieces find_pieces(const LocalLattice &lat)
     });
   }
 
-  LocalPieces local;
+  local.clear();
   local.piece_of_edge.assign(nedge, -1);
-  std::vector<int> piece_of_root(nedge, -1);
+  piece_of_root.assign(nedge, -1);
   for (int e = 0; e < nedge; ++e) {
     if (!lat.crack[e] || !lat.owned[e]) continue;
     const int root = sets.find(e);
@@ -374,13 +445,16 @@ inline LocalPieces find_pieces(const LocalLattice &lat)
 // `vertex_sides`. A piece may continue on another rank through a ghost fibre or through an owned
 // fibre bonded to a ghost; both ranks then link that fibre's ID (every such pair of fibres is
 // bonded, so each rank sees the other's fibre as a ghost), and merge_pieces() joins them.
-inline LocalPieces find_network_pieces(const LocalLattice &lat, const std::vector<char> &intact,
-                                       const std::vector<char> &member, const std::vector<Key> &tag,
-                                       const std::vector<unsigned> &vertex_sides)
+inline const LocalPieces &PieceFinder::network_pieces(const LocalLattice &lat,
+                                                      const std::vector<char> &intact,
+                                                      const std::vector<char> &member,
+                                                      const std::vector<Key> &tag,
+                                                      const std::vector<unsigned> &vertex_sides)
 {
   const int nvertex = (int) lat.vertex_owned.size();
-  UnionFind sets(nvertex);
-  std::vector<char> boundary(nvertex, 0);
+  sets.reset(nvertex);
+  std::vector<char> &boundary = link;    // per vertex here
+  boundary.assign(nvertex, 0);
   for (int e = 0; e < (int) lat.edges.size(); ++e) {
     const int i = lat.edges[e][0], j = lat.edges[e][1];
     if (!member[i] || !member[j]) continue;
@@ -388,8 +462,8 @@ inline LocalPieces find_network_pieces(const LocalLattice &lat, const std::vecto
     if (intact[e]) sets.unite(i, j);
   }
 
-  LocalPieces local;
-  std::vector<int> piece_of_root(nvertex, -1);
+  local.clear();
+  piece_of_root.assign(nvertex, -1);
   for (int v = 0; v < nvertex; ++v) {
     if (!member[v] || !lat.vertex_owned[v]) continue;
     const int root = sets.find(v);
@@ -411,6 +485,25 @@ inline LocalPieces find_network_pieces(const LocalLattice &lat, const std::vecto
     local.links.push_back({tag[v], local.pieces[p].id});
   }
   return local;
+}
+
+inline double PieceFinder::memory_usage() const
+{
+  return adjacency.memory_usage() + sets.memory_usage() + bytes_of(link) + bytes_of(reached) +
+      bytes_of(piece_of_root) + local.memory_usage();
+}
+
+// One-off forms of the PieceFinder calls.
+inline LocalPieces find_pieces(const LocalLattice &lat)
+{
+  return PieceFinder().crack_pieces(lat);
+}
+
+inline LocalPieces find_network_pieces(const LocalLattice &lat, const std::vector<char> &intact,
+                                       const std::vector<char> &member, const std::vector<Key> &tag,
+                                       const std::vector<unsigned> &vertex_sides)
+{
+  return PieceFinder().network_pieces(lat, intact, member, tag, vertex_sides);
 }
 
 }    // namespace pyrocrack::crack

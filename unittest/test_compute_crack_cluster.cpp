@@ -170,6 +170,32 @@ TEST_F(ComputeCrackClusterTest, RecomputedWhenTheConfigurationChanges)
   EXPECT_NEAR(out(21), 7 * ROW + 0.5, 1e-12);
 }
 
+// The compute keeps its working storage between analyses: after the lattice changed (springs
+// broke, then atoms inside the ply and their bonds were deleted) it reports what a compute
+// defined afresh does.
+TEST_F(ComputeCrackClusterTest, ReusedStorageGivesWhatAFreshComputeGives)
+{
+  const std::string options = "top top bottom bottom left left right right";
+  lattice(false, 0.0, 1.0);
+  analyse(options);
+  commands(R"(
+    region east block 5.7 INF INF INF INF INF units box
+    group east region east
+    displace_atoms east move 0.3 0 0 units box
+    run 1 post no
+    region hole block 1.5 4.6 0.5 2.8 INF INF units box
+  )");
+  for (const char *change : {"", "delete_atoms region hole bond yes"}) {
+    command(change);
+    command("compute fresh all crack/cluster " + options);
+    command("run 0 post no");
+    EXPECT_GT(out(2), 0.0);    // broken springs
+    for (int n = 1; n <= 24; ++n)
+      EXPECT_EQ(out(n), evaluate(fmt::format("c_fresh[{}]", n))) << "element " << n << change;
+    command("uncompute fresh");
+  }
+}
+
 TEST_F(ComputeCrackClusterTest, OutputKindsAndUserLengths)
 {
   lattice(true);

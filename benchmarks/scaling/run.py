@@ -1,5 +1,5 @@
 """Cost per atom-step and memory per atom of the paper's scene from 10^3 to 10^6 atoms, the crack
-compute at 10^6 atoms, and 1 against 2 MPI ranks.
+compute from 10^4 to 10^6 atoms, and 1 against 2 MPI ranks.
 
 Sizes: examples/pyrolysis/in.pyrolysis without its outputs (the `flagship-quiet` deck of
 benchmarks/scene: no dumps, restarts or crack analysis, whose cost is measured apart) with ny = 20 rows (the paper's ply) and nx from 45 to
@@ -9,10 +9,10 @@ intact, so that every size does the same work per atom-step; thermo and dumps on
 time / (atoms * steps); memory = LAMMPS's per-rank allocation and the process's peak resident set
 size, both per atom.
 
-Crack compute at 10^6 atoms: the deck without dumps and restarts, loaded to eps = 0.06 within 400
-steps (a fast ramp that breaks a quarter of the springs), then 20 steps with the two
-crack/cluster computes of the deck analysing every step: their cost per call is the "Output" row
-over the calls.
+Crack compute at nx = 450, 4500 and 45 000 (1e4 to 1e6 atoms): the deck without dumps and
+restarts, loaded to eps = 0.06 within 400 steps (a fast ramp that breaks a quarter of the springs
+at every size), then 20 steps with the two crack/cluster computes of the deck analysing every
+step: their cost per call is the "Output" row over the calls.
 
 MPI: 1 and 2 ranks on the 800 x 20 flagship as it is (the full loading): the thermo must be identical to the last digit, and the parallel efficiency is
 T1 / (2 T2).
@@ -101,8 +101,8 @@ def size_series(lmp, work, max_atoms):
     return rows
 
 
-def crack_compute_cost(lmp, work, nx):
-    """Per call of the deck's two crack/cluster computes, on a damaged 10^6-atom ply."""
+def crack_compute_series(lmp, work, max_atoms):
+    """Per call of the deck's two crack/cluster computes on a damaged ply, nx = 450 ... 45 000."""
     deck = work / "in.cracks"
     text = DECK.read_text()
     for pattern in (r"dump ", r"dump_modify ", r"restart ", r"write_restart ", r"write_data "):
@@ -113,9 +113,19 @@ def crack_compute_cost(lmp, work, nx):
     text = re.sub(r"^run \$\{steps\} upto$", "run ${steps} upto\nthermo 1\nrun 20",
                   text, count=1, flags=re.M)
     deck.write_text(text)
-    run = lammps(lmp, {"nx": nx, "ny": 20, "steps": 400, "out": 400}, work, deck=deck)
-    # thermo every step in the second run: 21 rows, each with both computes analysing
-    return {"atoms": run["atoms"], "seconds_per_call": run["output"] / 21 / 2}
+    rows = []
+    for nx in (450, 4500, 45000):
+        if (nx + 3) * 22 > 1.2 * max_atoms:
+            break
+        run = lammps(lmp, {"nx": nx, "ny": 20, "steps": 400, "out": 400}, work, deck=deck)
+        last = {k: v[-1] for k, v in logfile.read_thermo(run["log"])[-1].items()}
+        # thermo every step in the second run: 21 rows, each with both computes analysing
+        seconds = run["output"] / 21 / 2
+        rows.append({"nx": nx, "atoms": run["atoms"], "seconds_per_call": seconds,
+                     "ns_per_atom_call": seconds / run["atoms"] * 1e9,
+                     "matrix_fraction_broken": last.get("matrix_fraction")})
+        print(json.dumps(rows[-1]), flush=True)
+    return rows
 
 
 def mpi_series(lmp, work):
@@ -152,11 +162,19 @@ def plot(results, path):
     ns = [r["ns_per_atom_step"] for r in rows]
     cost.loglog(atoms, ns, "o-", label="flagship physics without outputs, intact lattice, 1 rank")
     slope = math.log(ns[-1] / ns[0]) / math.log(atoms[-1] / atoms[0])
-    cost.set_title(f"cost per atom-step (log-log slope {slope:+.3f}; 0 = linear in atoms)",
+    cracks = results.get("crack_compute", [])
+    if isinstance(cracks, list) and cracks:
+        per_call = [r["ns_per_atom_call"] for r in cracks]
+        cost.loglog([r["atoms"] for r in cracks], per_call, "s--",
+                    label="one crack/cluster analysis per atom, ply 26 % broken")
+        ns_all = ns + per_call
+    else:
+        ns_all = ns
+    cost.set_title(f"cost per atom (scene per step: log-log slope {slope:+.3f}; 0 = linear)",
                    fontsize=9)
     cost.set_xlabel("atoms")
-    cost.set_ylabel("loop time per atom-step (ns)")
-    cost.set_ylim(min(ns) / 2, max(ns) * 2)
+    cost.set_ylabel("ns per atom-step, or per atom and analysis")
+    cost.set_ylim(min(ns_all) / 2, max(ns_all) * 3)
     cost.grid(alpha=0.3, which="both")
     cost.legend(fontsize=8)
     memory.semilogx(atoms, [r["rank_memory_bytes_per_atom"] for r in rows], "o-",
@@ -193,9 +211,7 @@ def main():
             if args.only in (None, "sizes"):
                 results["sizes"] = size_series(args.lmp, work, args.max_atoms)
             if args.only in (None, "cracks"):
-                nx = max(r["nx"] for r in results["sizes"])
-                results["crack_compute"] = crack_compute_cost(args.lmp, work, nx)
-                print(json.dumps(results["crack_compute"]), flush=True)
+                results["crack_compute"] = crack_compute_series(args.lmp, work, args.max_atoms)
             if args.only in (None, "mpi"):
                 results["mpi"] = mpi_series(args.lmp, work)
         RESULTS.write_text(json.dumps(results, indent=1) + "\n")
