@@ -15,10 +15,24 @@ foreach(need test_bond_style.cpp test_fix_timestep.cpp test_main.cpp tests/in.fo
     message(FATAL_ERROR "The LAMMPS tree ${LAMMPS_SOURCE_DIR} lacks unittest/force-styles/${need}")
   endif()
 endforeach()
+# the yaml writer and the error statistics sit in unittest/ (4 Jul 2026) or in
+# unittest/force-styles/ (4 Feb 2025)
+set(lammps_style_test_sources ${lammps_force_tests_dir}/test_config_reader.cpp
+                              ${lammps_force_tests_dir}/test_main.cpp)
+foreach(source yaml_writer.cpp error_stats.cpp)
+  find_file(found_${source} ${source} PATHS ${lammps_unittest_dir} ${lammps_force_tests_dir}
+            NO_DEFAULT_PATH NO_CACHE REQUIRED)
+  list(APPEND lammps_style_test_sources ${found_${source}})
+endforeach()
+# the fix-timestep references were made with the force field of coeffs.fourmol, which the
+# tester reads through the yaml key input_coeffs (4 Jul 2026); an older tester does not know it
+file(STRINGS ${lammps_force_tests_dir}/test_fix_timestep.cpp reads_input_coeffs REGEX "input_coeffs")
+if(NOT reads_input_coeffs)
+  message(STATUS "LAMMPS ${LAMMPS_VERSION_STRING}: its test_fix_timestep predates input_coeffs; "
+    "the fix-timestep yaml tests are not defined (the bond-style ones are)")
+endif()
 
-add_library(lammps_style_tests STATIC
-  ${lammps_unittest_dir}/yaml_writer.cpp ${lammps_unittest_dir}/error_stats.cpp
-  ${lammps_force_tests_dir}/test_config_reader.cpp ${lammps_force_tests_dir}/test_main.cpp)
+add_library(lammps_style_tests STATIC ${lammps_style_test_sources})
 target_compile_definitions(lammps_style_tests PRIVATE TEST_INPUT_FOLDER=${lammps_force_tests_dir}/tests)
 target_compile_definitions(lammps_style_tests PUBLIC ${LAMMPS_SIZES_DEFINITION})
 target_include_directories(lammps_style_tests PUBLIC ${lammps_unittest_dir} ${lammps_force_tests_dir})
@@ -38,6 +52,9 @@ foreach(yaml ${style_yaml_files})
   if(name MATCHES "^bond-")
     set(tester test_bond_style)
   elseif(name MATCHES "^fix-timestep-")
+    if(NOT reads_input_coeffs)
+      continue()
+    endif()
     set(tester test_fix_timestep)
   else()
     message(FATAL_ERROR "${yaml}: a force-style yaml file is named bond-*.yaml or fix-timestep-*.yaml")
