@@ -84,11 +84,15 @@ endif()
 # valgrind memcheck on the deck with all three styles: no error from the package (valgrind is on
 # every machine of this project; the test is labelled so that `ctest -LE memcheck` skips it)
 find_program(PYROCRACK_VALGRIND valgrind)
-# (on the plugin: valgrind tells the package's frames by the plugin's file names)
-if(PYROCRACK_VALGRIND AND NOT PYROCRACK_SANITIZE AND NOT PYROCRACK_COMPILED_IN)    # valgrind and ASan exclude each other
+if(PYROCRACK_VALGRIND AND NOT PYROCRACK_SANITIZE)    # valgrind and ASan exclude each other
+  if(PYROCRACK_COMPILED_IN)
+    set(memcheck_plugin_dir none)
+  else()
+    set(memcheck_plugin_dir ${PYROCRACK_PLUGIN_DIR})
+  endif()
   add_test(NAME memcheck.styles
     COMMAND ${PYROCRACK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/memcheck/test_memcheck.py
-            ${LAMMPS_BINARY} ${PYROCRACK_PLUGIN_DIR} ${PROJECT_SOURCE_DIR}/examples/notched/in.notched)
+            ${LAMMPS_BINARY} ${memcheck_plugin_dir} ${PROJECT_SOURCE_DIR}/examples/notched/in.notched)
   set_tests_properties(memcheck.styles PROPERTIES LABELS memcheck TIMEOUT 600)
 elseif(NOT PYROCRACK_VALGRIND)
   message(WARNING "valgrind not found: the memcheck.styles test is not defined")
