@@ -2,7 +2,8 @@
 
 A finished sample is skipped, an interrupted one resumed from its newest whole restart file
 with one continuous record (sample.py), one made by other settings refused (its sample.json
-records the deck's SHA-256, the variables, the LAMMPS version and the plugin files' SHA-256),
+records the deck's SHA-256, the variables, the LAMMPS version and the SHA-256 of the LAMMPS
+library and of the plugin files),
 and a failed one reported without stopping the others.
 
 The deck's part (examples/pyrolysis/in.pyrolysis keeps it): it takes `-var seed S`, continues
@@ -53,14 +54,24 @@ def sha256(path):
     return hashlib.sha256(pathlib.Path(path).read_bytes()).hexdigest()
 
 
+# LAMMPS's `shell` runs this in /bin/sh, whose parent is the LAMMPS process: its memory map names
+# the shared libraries it runs on (the quotes keep LAMMPS from substituting $P)
+MAPS_DECK = 'shell "cat /proc/$PPID/maps"\n'
+
+
 def lammps_version(lmp):
-    """What identifies the program that runs the samples: the LAMMPS banner and the SHA-256 of
-    the files in each folder it loads plugins from (the package's plugin and its styles)."""
-    try:
-        result = subprocess.run([lmp, "-in", os.devnull, "-log", "none"], env=mpi_env(),
-                                capture_output=True, text=True)
-    except OSError as error:
-        raise InputError(f"cannot run {lmp}: {error.strerror}") from None
+    """What identifies the program that runs the samples: the LAMMPS banner, the SHA-256 of the
+    LAMMPS library the binary runs on (where /proc tells it: the styles compiled into LAMMPS are
+    in it) and of the files in each folder it loads plugins from (the package's plugin and its
+    styles)."""
+    with tempfile.NamedTemporaryFile("w", suffix=".maps.in") as deck:
+        deck.write(MAPS_DECK if os.path.isdir("/proc/self") else "")
+        deck.flush()
+        try:
+            result = subprocess.run([lmp, "-in", deck.name, "-log", "none"], env=mpi_env(),
+                                    capture_output=True, text=True)
+        except OSError as error:
+            raise InputError(f"cannot run {lmp}: {error.strerror}") from None
     banner = re.search(r"^LAMMPS \(.*\)$", result.stdout, re.M)
     if result.returncode != 0 or not banner:
         last = (result.stdout + result.stderr).strip().splitlines() or ["no output"]
@@ -69,7 +80,10 @@ def lammps_version(lmp):
     for folder in re.findall(r"^Loaded [1-9]\d* plugins? from (.+)$", result.stdout, re.M):
         for path in sorted(pathlib.Path(folder).glob("*.so")):
             plugins[path.name] = sha256(path)
-    return {"lammps": banner.group(0), "plugins": plugins}
+    libraries = sorted(set(re.findall(r"\s(/\S*/liblammps[^/\s]*\.so[^/\s]*)$", result.stdout,
+                                      re.M)))
+    return {"lammps": banner.group(0), "plugins": plugins,
+            "lammps_library": {pathlib.Path(p).name: sha256(p) for p in libraries}}
 
 
 def record_of(deck, seed, variables, version):
@@ -95,6 +109,11 @@ def differences(old, new):
                      if old.get("plugins", {}).get(n) != new["plugins"].get(n))
     if changed:
         found.append(f"the package's build changed ({', '.join(changed)})")
+    # records written before the library was recorded are not refused for lacking it
+    if "lammps_library" in old and old["lammps_library"] != new.get("lammps_library"):
+        names = sorted(set(old["lammps_library"]) | set(new.get("lammps_library", {})))
+        found.append(f"the LAMMPS library changed ({', '.join(names)}; with the styles compiled "
+                     "in, a rebuilt package)")
     return found
 
 

@@ -114,6 +114,20 @@ def test_records_skips_and_refuses_other_settings(tmp_path, capsys):
     assert len(runner.commands) == 2
 
 
+def test_a_changed_lammps_library_is_a_difference(tmp_path):
+    """With the styles compiled in, the library is what changes when the package is rebuilt."""
+    deck(tmp_path).write_text("run 1000 upto\n")
+    made = dict(VERSION, lammps_library={"liblammps.so.0": "ab"})
+    record = ensemble.record_of(deck(tmp_path), 1, {}, made)
+    now = ensemble.record_of(deck(tmp_path), 1, {}, dict(made, lammps_library={"liblammps.so.0": "cd"}))
+    assert ensemble.differences(record, now) == [
+        "the LAMMPS library changed (liblammps.so.0; with the styles compiled in, a rebuilt package)"]
+    assert ensemble.differences(record, ensemble.record_of(deck(tmp_path), 1, {}, made)) == []
+    # a record made before the library was recorded is not refused for that
+    older = {k: v for k, v in record.items() if k != "lammps_library"}
+    assert ensemble.differences(older, now) == []
+
+
 def test_folder_without_record_is_refused_unless_adopted(tmp_path, capsys):
     legacy = tmp_path / "runs" / "seed-1"
     legacy.mkdir(parents=True)

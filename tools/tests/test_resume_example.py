@@ -4,6 +4,7 @@ and again, and resumed by the ensemble runner ends with the record of the uninte
 refused; a failed sample reports the LAMMPS ERROR line."""
 import pathlib
 import random
+import re
 import shutil
 import subprocess
 import threading
@@ -104,12 +105,15 @@ def test_other_settings_are_refused_and_errors_reported(lmp, tmp_path, capsys):
     assert error.rstrip().endswith(f"(log: {log})")
 
 
-def test_version_names_lammps_and_the_plugin_files(lmp, build):
+def test_version_names_lammps_its_library_and_the_plugin_files(lmp, build):
     version = ensemble.lammps_version(lmp)
     assert version["lammps"].startswith("LAMMPS (")
+    cache = (build / "CMakeCache.txt").read_text()
+    library = pathlib.Path(re.search(r"^LAMMPS_BUILD_DIR:PATH=(.*)$", cache, re.M).group(1))
+    assert version["lammps_library"] == {"liblammps.so.0": ensemble.sha256(library / "liblammps.so.0")}
     plugin = build / "lib" / "pyrocrackplugin.so"
-    if "PYROCRACK_COMPILED_IN:BOOL=ON" in (build / "CMakeCache.txt").read_text():
-        assert version["plugins"] == {}    # the styles are LAMMPS's: known by its banner only
+    if "PYROCRACK_COMPILED_IN:BOOL=ON" in cache:
+        assert version["plugins"] == {}    # the styles are in the library
         return
     assert version["plugins"]["pyrocrackplugin.so"] == ensemble.sha256(plugin)
     assert "pyrocrackstyles.so" in version["plugins"]
