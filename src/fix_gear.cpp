@@ -179,6 +179,17 @@ void FixGear::init()
                "once per step");
   if (dt_state != update->dt) rescale(update->dt);
   choose_kernels();
+  update_type_scales();
+}
+
+// dt^2 / (2 m) per atom type for the corrector: per run (masses may be set between runs) and
+// per timestep change, not per step
+void FixGear::update_type_scales()
+{
+  const double half_dt2 = 0.5 * update->dt * update->dt * force->ftm2v;
+  scale_of_type.assign(atom->ntypes + 1, 0.0);
+  if (atom->rmass) return;
+  for (int t = 1; t <= atom->ntypes; t++) scale_of_type[t] = half_dt2 / atom->mass[t];
 }
 
 // the order- and dimension-specific predictor and corrector, chosen once per run
@@ -277,6 +288,7 @@ void FixGear::min_setup(int /*vflag*/)
 void FixGear::reset_dt()
 {
   if (dt_state != update->dt) rescale(update->dt);
+  update_type_scales();
 }
 
 void FixGear::rescale(double dt_new)
@@ -405,7 +417,6 @@ template <int N, int DIM> bool FixGear::correct()
   double **v = atom->v;
   double **f = atom->f;
   const double *rmass = atom->rmass;
-  const double *mass = atom->mass;
   const int *type = atom->type;
   const int *mask = atom->mask;
   int nlocal = atom->nlocal;
@@ -418,13 +429,7 @@ template <int N, int DIM> bool FixGear::correct()
   const std::array<double, gear::max_values> coeff = c;
   const double c1_dt = coeff[1] / dt;
   constexpr int stride = slot(3, 0) - slot(2, 0);
-
-  // per-type masses: dt^2/2 / m once per type, not a division per atom
-  if (!rmass) {
-    scale_of_type.resize(atom->ntypes + 1);
-    for (int t = 1; t <= atom->ntypes; t++) scale_of_type[t] = half_dt2 / mass[t];
-  }
-  const double *type_scale = scale_of_type.data();
+  const double *type_scale = scale_of_type.data();    // update_type_scales()
 
   // a NaN or infinity anywhere makes the sum non-finite; finite values stay far from overflow
   double sum = 0.0;

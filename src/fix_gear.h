@@ -89,6 +89,7 @@ class FixGear : public Fix {
   void (FixGear::*predict_kernel)() = nullptr;
   bool (FixGear::*correct_kernel)() = nullptr;
   void choose_kernels();
+  void update_type_scales();
   void initialise_derivatives();
   void check_timestep();
   bigint moved_since_last_run();
