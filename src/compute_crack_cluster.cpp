@@ -128,7 +128,7 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
     thickness_user(0.0), length_user(0.0), periodic_x(false), span_rule(SPAN_INSIDE),
     join_rhombus(false), analysed_step(-1), nmax(0), maxbond(0), xall(nullptr), nstored(nullptr),
     stored_partner(nullptr), stored_type(nullptr), crack_of_atom(nullptr), maxlocal(0),
-    local_rows(nullptr), nlocal_rows(0)
+    local_rows(nullptr), nlocal_rows(0), local_rows_current(false)
 {
   if (atom->avec->bonds_allow == 0)
     error->all(FLERR, "Compute crack/cluster: requires an atom style with bonds");
@@ -421,6 +421,7 @@ void ComputeCrackCluster::compute_local()
 {
   invoked_local = update->ntimestep;
   analyse();
+  fill_local_rows();
   size_local_rows = nlocal_rows;
   array_local = local_rows;
 }
@@ -431,6 +432,7 @@ void ComputeCrackCluster::compute_peratom()
 {
   invoked_peratom = update->ntimestep;
   analyse();
+  fill_local_rows();
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   std::fill(crack_of_atom, crack_of_atom + nall, NO_CRACK);
   for (int r = 0; r < nlocal_rows; ++r)
@@ -552,7 +554,9 @@ void ComputeCrackCluster::analyse()
   measure_owned_springs(lattice, work.edge_type, work.ymid, sums);
 
   const auto &local = work.cracks.crack_pieces(lattice);
-  const auto merged = merge_across_ranks(local);
+  work.pieces = &local;
+  work.merged = merge_across_ranks(local);
+  const auto &merged = work.merged;
   // a piece that does not cross to another rank is a whole crack
   for (std::size_t p = 0; p < local.pieces.size(); ++p)
     if (!local.crosses[p]) tally_crack(local.pieces[p], sums, maxes);
@@ -565,7 +569,7 @@ void ComputeCrackCluster::analyse()
   for (const auto &c : merged.cracks) tally_crack(c, total, maxima);
 
   fill_global_vector(total, maxima, count_network_pieces(lattice, work.edge_type));
-  fill_local_rows(lattice, local, merged, work.ymid);
+  local_rows_current = false;
 }
 
 /* ----------------------------------------------------------------------
@@ -797,14 +801,18 @@ void ComputeCrackCluster::fill_global_vector(const double *total, const double *
 
 /* ----------------------------------------------------------------------
    the local array: one row per broken matrix spring this rank owns, with the crack it belongs
-   to; crack_atoms keeps the row's atoms for the per-atom vector
+   to; crack_atoms keeps the row's atoms for the per-atom vector. Made once per analysis, and
+   only when the local or the per-atom output asks (thermo needs the global vector alone)
 ------------------------------------------------------------------------- */
 
-void ComputeCrackCluster::fill_local_rows(const crack::LocalLattice &lattice,
-                                          const crack::LocalPieces &local,
-                                          const crack::MergedCracks &merged,
-                                          const std::vector<double> &ymid)
+void ComputeCrackCluster::fill_local_rows()
 {
+  if (local_rows_current) return;
+  local_rows_current = true;
+  const crack::LocalLattice &lattice = work.lattice;
+  const crack::LocalPieces &local = *work.pieces;
+  const crack::MergedCracks &merged = work.merged;
+  const std::vector<double> &ymid = work.ymid;
   std::vector<const crack::Piece *> crack_of_piece(local.pieces.size());
   for (std::size_t p = 0; p < local.pieces.size(); ++p)
     crack_of_piece[p] = local.crosses[p] ? &merged.cracks[merged.crack_of.at(local.pieces[p].id)]
@@ -913,5 +921,5 @@ double ComputeCrackCluster::Workspace::memory_usage() const
   using crack::bytes_of;
   return lattice.memory_usage() + bytes_of(edge_type) + bytes_of(ymid) + cracks.memory_usage() +
       network.memory_usage() + bytes_of(member) + bytes_of(intact) + bytes_of(tag) +
-      bytes_of(vertex_sides);
+      bytes_of(vertex_sides) + bytes_of(merged.cracks);
 }

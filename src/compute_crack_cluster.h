@@ -95,6 +95,7 @@ class ComputeCrackCluster : public Compute {
   int maxlocal;
   double **local_rows;
   int nlocal_rows;
+  bool local_rows_current;    // filled from the last analysis (only when an output asks)
 
   // what an analysis builds, kept between analyses so that their memory is reused
   struct Workspace {
@@ -105,6 +106,9 @@ class ComputeCrackCluster : public Compute {
     std::vector<char> member, intact;    // per vertex, per edge (the strict check)
     std::vector<pyrocrack::crack::Key> tag;
     std::vector<unsigned> vertex_sides;
+    // the last analysis's pieces (owned by `cracks`) and cracks across ranks, for the local rows
+    const pyrocrack::crack::LocalPieces *pieces = nullptr;
+    pyrocrack::crack::MergedCracks merged;
     double memory_usage() const;
   } work;
 
@@ -130,10 +134,7 @@ class ComputeCrackCluster : public Compute {
                                              const std::vector<int> &edge_type);
   void fill_global_vector(const double *total, const double *maxima,
                           const std::array<double, 2> &network_pieces);
-  void fill_local_rows(const pyrocrack::crack::LocalLattice &lattice,
-                       const pyrocrack::crack::LocalPieces &local,
-                       const pyrocrack::crack::MergedCracks &merged,
-                       const std::vector<double> &ymid);
+  void fill_local_rows();
 };
 
 }    // namespace LAMMPS_NS

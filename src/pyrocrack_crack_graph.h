@@ -288,11 +288,15 @@ struct LocalLattice {
   // empty, keeping the storage for the next analysis
   void clear()
   {
-    for (auto *v : {&vertex_owned, &crack, &owned}) v->clear();
-    for (auto *v : {&area, &xmid}) v->clear();
-    for (auto *v : {&sides, &reaches}) v->clear();
+    vertex_owned.clear();
     edges.clear();
     keys.clear();
+    crack.clear();
+    owned.clear();
+    area.clear();
+    xmid.clear();
+    sides.clear();
+    reaches.clear();
   }
 };
 
