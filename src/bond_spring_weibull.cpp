@@ -410,7 +410,7 @@ void BondSpringWeibull::eval()
     const KernelLaw &law = laws[type];
     if (law.law == SPRING) {
       const double dr = r - law.length;
-      const double tension = law.stiffness * dr;
+      const double tension = pyrocrack::spring_tension(law.stiffness, r, law.length);
       // only tension breaks a spring (paper: "the total force on a spring exceeds its threshold")
       if (MAY_BREAK && tension > bond_threshold[n]) {
         check_overshoot(i1, i2, type, tension, bond_threshold[n]);
@@ -420,11 +420,10 @@ void BondSpringWeibull::eval()
       fbond = r > 0.0 ? -tension / r : 0.0;
       if (EFLAG) ebond = 0.5 * tension * dr;
     } else {
-      const double overlap = law.length - r;
-      if (overlap <= 0.0) continue;
-      const double push = law.stiffness * overlap;
+      const double push = -pyrocrack::contact_tension(law.stiffness, r, law.length);
+      if (push == 0.0) continue;
       fbond = r > 0.0 ? push / r : 0.0;
-      if (EFLAG) ebond = 0.5 * push * overlap;
+      if (EFLAG) ebond = 0.5 * push * (law.length - r);
     }
 
     if (NEWTON_BOND || i1 < nlocal) {
@@ -600,6 +599,24 @@ void BondSpringWeibull::write_data(FILE *fp)
   }
 }
 
+/* ---------------------------------------------------------------------- */
+
+double BondSpringWeibull::tension(int type, double r) const
+{
+  if (law_of[type] == SPRING) return pyrocrack::spring_tension(k[type], r, l0[type]);
+  return pyrocrack::contact_tension(kc[type], r, contact_d[type]);
+}
+
+double BondSpringWeibull::force_scale() const
+{
+  double scale = 0.0;
+  for (int t = 1; t <= atom->nbondtypes; ++t) {
+    if (law_of[t] == SPRING) scale = std::max(scale, k[t] * r0[t]);
+    if (law_of[t] == CONTACT) scale = std::max(scale, kc[t] * contact_d[t]);
+  }
+  return scale;
+}
+
 /* ----------------------------------------------------------------------
    svector: b1 = threshold F_d (0 for contacts), b2 = rest length l0 (d)
 ------------------------------------------------------------------------- */
@@ -610,7 +627,7 @@ double BondSpringWeibull::single(int type, double rsq, int i, int j, double &ffo
   fforce = 0.0;
   if (law_of[type] == SPRING) {
     const double dr = r - l0[type];
-    const double tension = k[type] * dr;
+    const double tension = pyrocrack::spring_tension(k[type], r, l0[type]);
     if (r > 0.0) fforce = -tension / r;
     svector[0] = threshold(type, atom->tag[i], atom->tag[j]);
     svector[1] = l0[type];
@@ -618,10 +635,10 @@ double BondSpringWeibull::single(int type, double rsq, int i, int j, double &ffo
   }
   svector[0] = 0.0;
   svector[1] = contact_d[type];
-  const double overlap = contact_d[type] - r;
-  if (overlap <= 0.0) return 0.0;
-  if (r > 0.0) fforce = kc[type] * overlap / r;
-  return 0.5 * kc[type] * overlap * overlap;
+  const double push = -pyrocrack::contact_tension(kc[type], r, contact_d[type]);
+  if (push == 0.0) return 0.0;
+  if (r > 0.0) fforce = push / r;
+  return 0.5 * push * (contact_d[type] - r);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -71,6 +71,14 @@ class BondSpringWeibull : public Bond {
   double rest_length(int spring_type) const { return l0[spring_type]; }
   // Weibull threshold F_d of the spring of this type between these two atoms
   double threshold(int spring_type, tagint tag1, tagint tag2) const;
+  // lattice spacing r0 and stiffness k of a spring type
+  double lattice_spacing(int spring_type) const { return r0[spring_type]; }
+  double spring_stiffness(int spring_type) const { return k[spring_type]; }
+  // tension (positive when pulling) of a bond of this type at length r: the spring law, or the
+  // repulsive-only contact law
+  double tension(int type, double r) const;
+  // the largest force scale k r0 (kc d) of any type: what one bond's force stays well below
+  double force_scale() const;
 
  protected:
   std::uint64_t seed;

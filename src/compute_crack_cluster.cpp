@@ -21,10 +21,13 @@
    compute crack/cluster (docs/compute_crack_cluster.rst)
 
    Each rank clusters the broken matrix springs it owns on the triangles it can
-   see (pyrocrack::crack::find_pieces); the pieces that may continue on another
+   see (PieceFinder::crack_pieces); the pieces that may continue on another
    rank are joined by one all-gather of those pieces and of the springs they
    share (merge_pieces). No rank ever holds more than its subdomain, its ghosts
-   and the boundary-crossing pieces of all ranks.
+   and the boundary-crossing pieces of all ranks. The ply's load and strain
+   profile along x is summed in integers (pyrocrack::load::ExactSums) by one
+   all-reduce, so that the segmentation count taken from it is the same at any
+   number of ranks.
 ------------------------------------------------------------------------- */
 
 #include "compute_crack_cluster.h"
@@ -79,8 +82,23 @@ enum {
   V_LENGTH,
   V_PIECES,
   V_SEGMENTS,
+  V_LOAD,
+  V_NSEG_RELIEF,
+  V_SEG_DENSITY_RELIEF,
+  V_NSEG_CLUSTER,
+  V_SEG_DENSITY_CLUSTER,
+  V_RELIEVED,
   NVECTOR
 };
+
+// global array: one row per bin of the profile along x
+enum { A_X, A_LOAD, A_CARRIED, A_STRAIN, A_CRACK, NARRAY_COLS };
+
+// per bin, summed exactly: load carried and undamaged load (over the force scale), the rows'
+// span strain and free shrinkage, and how much of the bin horizontal springs cover
+enum { P_CARRIED, P_UNDAMAGED, P_STRAIN, P_SHRINKAGE, P_COVERED, PROFILE_SUMS };
+// resolution of the profile sums: 2^-40 of a bond's force scale, of a unit strain
+constexpr double PROFILE_QUANTUM = 0x1.0p-40;
 
 // local array columns
 enum { L_ATOM1, L_ATOM2, L_CRACK, L_SEGMENTATION, L_OPEN, L_AREA, L_XMID, L_YMID, NLOCAL_COLS };
@@ -126,9 +144,10 @@ int side_index(const char *word)
 ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), bond(nullptr), side_bit{}, outside(0u), outside_given(false),
     thickness_user(0.0), length_user(0.0), periodic_x(false), span_rule(SPAN_INSIDE),
-    join_rhombus(false), analysed_step(-1), nmax(0), maxbond(0), xall(nullptr), nstored(nullptr),
+    join_rhombus(false), segmentation_rule(SEG_RELIEF), bin_wanted(0.0), relaxed(0.5), share(0.5),
+    analysed_step(-1), nmax(0), maxbond(0), xall(nullptr), nstored(nullptr),
     stored_partner(nullptr), stored_type(nullptr), crack_of_atom(nullptr), maxlocal(0),
-    local_rows(nullptr), nlocal_rows(0), local_rows_current(false)
+    local_rows(nullptr), nlocal_rows(0), local_rows_current(false), profile_rows(nullptr)
 {
   if (atom->avec->bonds_allow == 0)
     error->all(FLERR, "Compute crack/cluster: requires an atom style with bonds");
@@ -186,6 +205,32 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, iarg + 1, "Compute crack/cluster: span must be inside or reach, not {}",
                    arg[iarg + 1]);
       iarg += 2;
+    } else if (strcmp(arg[iarg], "segmentation") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "compute crack/cluster segmentation", error);
+      if (strcmp(arg[iarg + 1], "relief") == 0)
+        segmentation_rule = SEG_RELIEF;
+      else if (strcmp(arg[iarg + 1], "cluster") == 0)
+        segmentation_rule = SEG_CLUSTER;
+      else
+        error->all(FLERR, iarg + 1,
+                   "Compute crack/cluster: segmentation must be relief or cluster, not {}",
+                   arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "bin") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute crack/cluster bin", error);
+      bin_wanted = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (bin_wanted <= 0.0) error->all(FLERR, iarg + 1, "Compute crack/cluster: bin must be > 0");
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "relaxed") == 0 || strcmp(arg[iarg], "share") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "compute crack/cluster " + std::string(arg[iarg]), error);
+      const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (value <= 0.0 || value > 1.0)
+        error->all(FLERR, iarg + 1, "Compute crack/cluster: {} must be in (0, 1], not {}",
+                   arg[iarg], value);
+      (strcmp(arg[iarg], "relaxed") == 0 ? relaxed : share) = value;
+      iarg += 2;
     } else if (strcmp(arg[iarg], "thickness") == 0 || strcmp(arg[iarg], "length") == 0) {
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, "compute crack/cluster " + std::string(arg[iarg]), error);
@@ -226,6 +271,57 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
   comm_reverse = 1;
   memory->create(vector, NVECTOR, "crack/cluster:vector");
   std::fill(vector, vector + NVECTOR, 0.0);
+
+  // the profile's bins are fixed here: fix ave/time sizes its output when it is defined
+  choose_bins();
+  array_flag = 1;
+  size_array_rows = bins.count;
+  size_array_cols = NARRAY_COLS;
+  extarray = 0;
+  memory->create(profile_rows, bins.count, NARRAY_COLS, "crack/cluster:profile_rows");
+  for (int b = 0; b < bins.count; ++b) {
+    std::fill(profile_rows[b], profile_rows[b] + NARRAY_COLS, 0.0);
+    profile_rows[b][A_X] = bins.centre(b);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   bins of about the wanted width (default: the lattice spacing of the bond style, the
+   resolution of the lattice) over the x extent of the group's atoms, the ends of its
+   horizontal springs; over the box when x is periodic
+------------------------------------------------------------------------- */
+
+void ComputeCrackCluster::choose_bins()
+{
+  double wanted = bin_wanted;
+  if (wanted == 0.0) {
+    auto *springs = dynamic_cast<BondSpringWeibull *>(force->bond_match("spring/weibull"));
+    for (int t = 1; springs && t <= atom->nbondtypes; ++t)
+      if (springs->is_spring(t) && (matrix_listed[t] || !std::count(matrix_listed.begin(),
+                                                                    matrix_listed.end(), 1)))
+        wanted = std::max(wanted, springs->lattice_spacing(t));
+    if (wanted <= 0.0)
+      error->all(FLERR,
+                 "Compute crack/cluster: the lattice spacing is not known yet (bond_style "
+                 "spring/weibull and its bond_coeff come first), so give the profile's bin width "
+                 "(keyword bin)");
+  }
+  if (domain->xperiodic) {
+    bins = pyrocrack::load::Bins::over(domain->boxlo[0], domain->boxhi[0], wanted, true);
+    return;
+  }
+  double extent[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) {
+      extent[0] = std::min(extent[0], atom->x[i][0]);
+      extent[1] = std::min(extent[1], -atom->x[i][0]);
+    }
+  double all[2];
+  MPI_Allreduce(extent, all, 2, MPI_DOUBLE, MPI_MIN, world);
+  if (all[0] > -all[1])
+    error->all(FLERR, "Compute crack/cluster: group {} has no atoms to lay the profile's bins over",
+               group->names[igroup]);
+  bins = pyrocrack::load::Bins::over(all[0], -all[1], wanted, false);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -239,6 +335,7 @@ ComputeCrackCluster::~ComputeCrackCluster()
   memory->destroy(stored_type);
   memory->destroy(crack_of_atom);
   memory->destroy(local_rows);
+  memory->destroy(profile_rows);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -255,7 +352,7 @@ unsigned ComputeCrackCluster::boundary_rows_of(int mask) const
 bool ComputeCrackCluster::is_keyword(const char *word) const
 {
   for (const char *k : {"matrix", "interface", "top", "bottom", "left", "right", "outside", "join",
-                        "span", "thickness", "length"})
+                        "span", "thickness", "length", "segmentation", "bin", "relaxed", "share"})
     if (strcmp(word, k) == 0) return true;
   return false;
 }
@@ -417,6 +514,14 @@ void ComputeCrackCluster::compute_vector()
   analyse();
 }
 
+void ComputeCrackCluster::compute_array()
+{
+  invoked_array = update->ntimestep;
+  analyse();
+  fill_profile_rows();
+  array = profile_rows;
+}
+
 void ComputeCrackCluster::compute_local()
 {
   invoked_local = update->ntimestep;
@@ -551,7 +656,9 @@ void ComputeCrackCluster::analyse()
 
   double sums[NSUMS] = {0.0};
   double maxes[NMAXES] = {0.0, -NO_CRACK, -NO_CRACK};
+  work.profile.reset(PROFILE_SUMS * bins.count, PROFILE_QUANTUM);
   measure_owned_springs(lattice, work.edge_type, work.ymid, sums);
+  reduce_profile();
 
   const auto &local = work.cracks.crack_pieces(lattice);
   work.pieces = &local;
@@ -643,7 +750,7 @@ void ComputeCrackCluster::build_lattice(bigint maxtag, crack::LocalLattice &latt
 
 void ComputeCrackCluster::measure_owned_springs(crack::LocalLattice &lattice,
                                                 const std::vector<int> &edge_type,
-                                                std::vector<double> &ymid, double *sums) const
+                                                std::vector<double> &ymid, double *sums)
 {
   const int *mask = atom->mask;
   const int nedge = (int) lattice.edges.size();
@@ -673,6 +780,7 @@ void ComputeCrackCluster::measure_owned_springs(crack::LocalLattice &lattice,
     const double l0 = bond->rest_length(spring_of[type]);
     sums[S_NBONDS] += 1.0;
     sums[S_L0SQ] += l0 * l0;
+    deposit_profile(i, j, type);
     if (!lattice.crack[e]) continue;
     sums[S_NBROKEN] += 1.0;
     double mid[3];
@@ -691,16 +799,102 @@ void ComputeCrackCluster::measure_owned_springs(crack::LocalLattice &lattice,
 
 double ComputeCrackCluster::measure_broken_spring(int i, int j, double l0, double *mid) const
 {
+  int from;
+  double delta[3];
+  const double r = spring_delta(i, j, delta, from);
+  for (int d = 0; d < 3; ++d) mid[d] = xall[from][d] + 0.5 * delta[d];
+  domain->remap(mid);
+  return crack::crack_area(r * r, l0);
+}
+
+/* ----------------------------------------------------------------------
+   the spring from the atom with the smaller ID (`from`) to the nearest image of the other, so
+   that every rank computes it from the same numbers; returns its length
+------------------------------------------------------------------------- */
+
+double ComputeCrackCluster::spring_delta(int i, int j, double *delta, int &from) const
+{
   const tagint *tag = atom->tag;
-  const int from = tag[i] < tag[j] ? i : j, to = from == i ? j : i;
+  from = tag[i] < tag[j] ? i : j;
+  const int to = from == i ? j : i;
   // closest_image() has the same signature in every supported LAMMPS version
   double image[3];
   domain->closest_image(xall[from], xall[to], image);
-  const double delta[3] = {image[0] - xall[from][0], image[1] - xall[from][1],
-                           image[2] - xall[from][2]};
-  for (int d = 0; d < 3; ++d) mid[d] = xall[from][d] + 0.5 * delta[d];
-  domain->remap(mid);
-  return crack::crack_area(delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2], l0);
+  for (int d = 0; d < 3; ++d) delta[d] = image[d] - xall[from][d];
+  return std::sqrt(delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2]);
+}
+
+/* ----------------------------------------------------------------------
+   one matrix spring (intact or broken) of the ply into the profile: the x-force it carries
+   across the lines it spans; a horizontal one also what it would carry in the undamaged ply
+   (over its lattice length about its middle), its span strain and the free shrinkage
+------------------------------------------------------------------------- */
+
+void ComputeCrackCluster::deposit_profile(int i, int j, int type)
+{
+  namespace load = pyrocrack::load;
+  int from;
+  double delta[3];
+  const double r = spring_delta(i, j, delta, from);
+  const int spring = spring_of[type];
+  const double r0 = bond->lattice_spacing(spring), l0 = bond->rest_length(spring);
+  const double xa = xall[from][0] + std::min(0.0, delta[0]);
+  const double xb = xall[from][0] + std::max(0.0, delta[0]);
+  const double scale = bond->force_scale();
+  auto &sums = work.profile;
+  bool fits = true;
+  const auto add = [&](int b, int what, double value) {
+    fits &= sums.add(PROFILE_SUMS * b + what, value);
+  };
+
+  const double carried = load::axial_force(bond->tension(type, r), delta[0], r) / scale;
+  bins.for_each_overlap(xa, xb, [&](int b, double f) { add(b, P_CARRIED, carried * f); });
+  if (load::is_horizontal(delta[0], delta[1])) {
+    const double undamaged = load::undamaged_tension(bond->spring_stiffness(spring), r0, l0) / scale;
+    const double middle = 0.5 * (xa + xb);
+    bins.for_each_overlap(middle - 0.5 * r0, middle + 0.5 * r0,
+                          [&](int b, double f) { add(b, P_UNDAMAGED, undamaged * f); });
+    const double strain = load::span_strain(xb - xa, r0);
+    const double shrinkage = load::free_shrinkage(r0, l0);
+    bins.for_each_overlap(xa, xb, [&](int b, double f) {
+      add(b, P_STRAIN, strain * f);
+      add(b, P_SHRINKAGE, shrinkage * f);
+      add(b, P_COVERED, f);
+    });
+  }
+  if (!fits)
+    error->one(FLERR, "Compute crack/cluster: the spring between atoms {} and {} is too long or "
+               "too loaded for the profile (length {})", atom->tag[i], atom->tag[j], r);
+}
+
+/* ----------------------------------------------------------------------
+   the profile summed over the ranks (exactly, in integers), the load and strain per bin, and
+   the segmentation cracks by relief; the same on every rank
+------------------------------------------------------------------------- */
+
+void ComputeCrackCluster::reduce_profile()
+{
+  auto &raw = work.profile.raw();
+  work.profile_total.resize(raw.size());
+  MPI_Allreduce(raw.data(), work.profile_total.data(), (int) raw.size(), MPI_INT64_T, MPI_SUM,
+                world);
+  raw.swap(work.profile_total);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto total = [&](int b, int what) {
+    return work.profile.value(PROFILE_SUMS * b + what);
+  };
+  work.load.assign(bins.count, nan);
+  work.strain.assign(bins.count, nan);
+  std::vector<double> held_outside(bins.count, 0.0);
+  for (int b = 0; b < bins.count; ++b) {
+    if (total(b, P_COVERED) <= 0.0) continue;    // no ply here
+    const double undamaged = total(b, P_UNDAMAGED), shrinkage = total(b, P_SHRINKAGE);
+    // at zero strain the ply is undamaged and held, the limits of both ratios
+    work.load[b] = undamaged > 0.0 ? total(b, P_CARRIED) / undamaged : 1.0;
+    work.strain[b] = shrinkage > 0.0 ? total(b, P_STRAIN) / shrinkage : 0.0;
+    held_outside[b] = work.strain[b];
+  }
+  work.relief = pyrocrack::load::relief_cracks(held_outside, bins, relaxed, share);
 }
 
 /* ----------------------------------------------------------------------
@@ -776,8 +970,10 @@ void ComputeCrackCluster::fill_global_vector(const double *total, const double *
   vector[V_FRACTION] = ratio(total[S_NBROKEN], total[S_NBONDS]);
   vector[V_NCRACKS] = total[S_NCRACKS];
   vector[V_NOPEN] = total[S_NOPEN];
-  vector[V_NSEG] = total[S_NSEG];
-  vector[V_SEG_DENSITY] = ratio(total[S_NSEG] * t, l);
+  const double nrelief = (double) work.relief.size();
+  const bool relief = segmentation_rule == SEG_RELIEF;
+  vector[V_NSEG] = relief ? nrelief : total[S_NSEG];
+  vector[V_SEG_DENSITY] = ratio(vector[V_NSEG] * t, l);
   vector[V_LARGEST] = maxima[M_LARGEST];
   vector[V_AREA] = area;
   vector[V_AREA0] = area0;
@@ -790,13 +986,55 @@ void ComputeCrackCluster::fill_global_vector(const double *total, const double *
   vector[V_DELAM_TOP_LENGTH] = l * ratio(total[S_IFACE_TOP_BROKEN], total[S_IFACE_TOP]);
   vector[V_DELAM_BOTTOM] = total[S_IFACE_BOTTOM_BROKEN];
   vector[V_DELAM_BOTTOM_LENGTH] = l * ratio(total[S_IFACE_BOTTOM_BROKEN], total[S_IFACE_BOTTOM]);
-  vector[V_SPACING] = ratio(crack::mean_spacing(-maxima[M_SEG_MINUS_XMIN], maxima[M_SEG_XMAX],
-                                                total[S_NSEG], periodic_x ? l : 0.0),
-                            t);
+  const double spacing = relief
+      ? (work.relief.empty() ? 0.0
+                             : crack::mean_spacing(work.relief.front().x, work.relief.back().x,
+                                                   nrelief, periodic_x ? l : 0.0))
+      : crack::mean_spacing(-maxima[M_SEG_MINUS_XMIN], maxima[M_SEG_XMAX], total[S_NSEG],
+                            periodic_x ? l : 0.0);
+  vector[V_SPACING] = ratio(spacing, t);
   vector[V_THICKNESS] = t;
   vector[V_LENGTH] = l;
   vector[V_PIECES] = network_pieces[0];
   vector[V_SEGMENTS] = network_pieces[1];
+
+  double carried = 0.0, undamaged = 0.0, ply_bins = 0.0, relieved_bins = 0.0;
+  for (int b = 0; b < bins.count; ++b) {
+    carried += work.profile.value(PROFILE_SUMS * b + P_CARRIED);
+    undamaged += work.profile.value(PROFILE_SUMS * b + P_UNDAMAGED);
+    if (std::isnan(work.strain[b])) continue;
+    ply_bins += 1.0;
+    if (work.strain[b] <= -relaxed) relieved_bins += 1.0;
+  }
+  vector[V_LOAD] = undamaged > 0.0 ? carried / undamaged : 1.0;
+  vector[V_NSEG_RELIEF] = nrelief;
+  vector[V_SEG_DENSITY_RELIEF] = ratio(nrelief * t, l);
+  vector[V_NSEG_CLUSTER] = total[S_NSEG];
+  vector[V_SEG_DENSITY_CLUSTER] = ratio(total[S_NSEG] * t, l);
+  vector[V_RELIEVED] = ratio(relieved_bins, ply_bins);
+}
+
+/* ----------------------------------------------------------------------
+   the global array: per bin its centre, the load fraction, the load, the strain over the free
+   shrinkage, and 1 in the bins of a counted crack by relief
+------------------------------------------------------------------------- */
+
+void ComputeCrackCluster::fill_profile_rows()
+{
+  const double scale = bond->force_scale();
+  for (int b = 0; b < bins.count; ++b) {
+    double *row = profile_rows[b];
+    row[A_X] = bins.centre(b);
+    row[A_LOAD] = work.load[b];
+    row[A_CARRIED] = work.profile.value(PROFILE_SUMS * b + P_CARRIED) * scale;
+    row[A_STRAIN] = work.strain[b];
+    row[A_CRACK] = 0.0;
+  }
+  for (const auto &crack : work.relief)
+    for (int b = crack.first;; b = (b + 1) % bins.count) {
+      profile_rows[b][A_CRACK] = 1.0;
+      if (b == crack.last) break;
+    }
 }
 
 /* ----------------------------------------------------------------------
@@ -913,7 +1151,8 @@ double ComputeCrackCluster::memory_usage()
   return (double) nmax *
       (4.0 * sizeof(double) + sizeof(int) + maxbond * (sizeof(tagint) + sizeof(int))) +
       (double) maxlocal * NLOCAL_COLS * sizeof(double) +
-      (double) crack_atoms.capacity() * sizeof(int) + work.memory_usage();
+      (double) crack_atoms.capacity() * sizeof(int) + (double) bins.count * NARRAY_COLS * sizeof(double) +
+      work.memory_usage();
 }
 
 double ComputeCrackCluster::Workspace::memory_usage() const
@@ -921,5 +1160,7 @@ double ComputeCrackCluster::Workspace::memory_usage() const
   using crack::bytes_of;
   return lattice.memory_usage() + bytes_of(edge_type) + bytes_of(ymid) + cracks.memory_usage() +
       network.memory_usage() + bytes_of(member) + bytes_of(intact) + bytes_of(tag) +
-      bytes_of(vertex_sides) + bytes_of(merged.cracks);
+      bytes_of(vertex_sides) + bytes_of(merged.cracks) +
+      (double) profile.size() * sizeof(std::int64_t) + bytes_of(profile_total) + bytes_of(load) +
+      bytes_of(strain) + bytes_of(relief);
 }

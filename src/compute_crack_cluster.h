@@ -34,6 +34,7 @@ ComputeStyle(crack/cluster,ComputeCrackCluster);
 #include "compute.h"
 
 #include "pyrocrack_crack_graph.h"
+#include "pyrocrack_ply_load.h"
 
 #include <array>
 #include <string>
@@ -48,6 +49,7 @@ class ComputeCrackCluster : public Compute {
   void init() override;
   void setup() override;
   void compute_vector() override;
+  void compute_array() override;
   void compute_peratom() override;
   void compute_local() override;
 
@@ -79,6 +81,12 @@ class ComputeCrackCluster : public Compute {
   enum SpanRule { SPAN_INSIDE, SPAN_REACH } span_rule;
   // join rhombus: one intact spring between broken ones does not split a crack
   bool join_rhombus;
+  // segmentation relief (the default): openings between stretches of ply they relieved, from
+  // the strain profile; cluster: the crack clusters that span (span and join decide)
+  enum SegmentationRule { SEG_RELIEF, SEG_CLUSTER } segmentation_rule;
+  double bin_wanted;         // profile bin width as given, 0: the lattice spacing
+  double relaxed, share;     // relief thresholds (pyrocrack::load::relieves)
+  pyrocrack::load::Bins bins;
 
   bigint analysed_step;
 
@@ -109,8 +117,15 @@ class ComputeCrackCluster : public Compute {
     // the last analysis's pieces (owned by `cracks`) and cracks across ranks, for the local rows
     const pyrocrack::crack::LocalPieces *pieces = nullptr;
     pyrocrack::crack::MergedCracks merged;
+    // the ply's profile along x: integrals over each bin of the load carried (N), the load of
+    // the undamaged ply (N0), the rows' strain and their free shrinkage (PROFILE_SUMS per bin)
+    pyrocrack::load::ExactSums profile;
+    std::vector<std::int64_t> profile_total;
+    std::vector<double> load, strain;    // per bin: N / N0, strain / free shrinkage
+    std::vector<pyrocrack::load::Opening> relief;
     double memory_usage() const;
   } work;
+  double **profile_rows;
 
   void parse_types(int &iarg, int narg, char **arg, std::vector<char> &listed, const char *what);
   bool is_keyword(const char *word) const;
@@ -125,11 +140,16 @@ class ComputeCrackCluster : public Compute {
                      std::vector<int> &edge_type) const;
   void measure_owned_springs(pyrocrack::crack::LocalLattice &lattice,
                              const std::vector<int> &edge_type, std::vector<double> &ymid,
-                             double *sums) const;
+                             double *sums);
   double measure_broken_spring(int i, int j, double l0, double *mid) const;
   pyrocrack::crack::MergedCracks merge_across_ranks(const pyrocrack::crack::LocalPieces &local);
   void tally_crack(const pyrocrack::crack::Piece &piece, double *sums, double *maxes) const;
   void tally_side_atoms(double *sums) const;
+  void choose_bins();
+  double spring_delta(int i, int j, double *delta, int &from) const;
+  void deposit_profile(int i, int j, int type);
+  void reduce_profile();
+  void fill_profile_rows();
   std::array<double, 2> count_network_pieces(const pyrocrack::crack::LocalLattice &lattice,
                                              const std::vector<int> &edge_type);
   void fill_global_vector(const double *total, const double *maxima,

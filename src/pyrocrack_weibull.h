@@ -76,6 +76,17 @@ constexpr double rest_length(double r0, double rcore, double eps)
   return rcore + (r0 - rcore) * (1.0 - eps);
 }
 
+// Tension (positive when pulling) of a spring of stiffness k and rest length l0 at length r,
+// and of a repulsive-only contact of stiffness kc and length d (docs/bond_spring_weibull.rst).
+constexpr double spring_tension(double k, double r, double l0)
+{
+  return k * (r - l0);
+}
+constexpr double contact_tension(double kc, double r, double d)
+{
+  return r < d ? -kc * (d - r) : 0.0;
+}
+
 // Fibre radius from lattice spacing and fibre volume fraction (paper, Eq. Kantenlange).
 inline double fibre_radius(double spacing, double volume_fraction)
 {

@@ -1,0 +1,267 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   LAMMPS - Large-scale Atomic/Molecular Massively Parallel Simulator
+   https://www.lammps.org/, Sandia National Laboratories
+   LAMMPS development team: developers@lammps.org
+
+   Copyright (2003) Sandia Corporation.  Under the terms of Contract
+   DE-AC04-94AL85000 with Sandia Corporation, the U.S. Government retains
+   certain rights in this software.  This software is distributed under
+   the GNU General Public License.
+
+   See the README file in the top-level LAMMPS directory.
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   Contributing authors: the PYROCRACK developers; the model is that of
+   F. K. Wittel et al., Comput. Mater. Sci. 28 (2003) 1-15
+------------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   PYROCRACK: discrete-element transverse cracking during pyrolysis.
+   The ply's load along x and the segmentation cracks that relieve it, free of
+   LAMMPS so that they are tested on their own (unittest/test_ply_load.cpp).
+
+   N(x) is the x-force the ply's matrix springs (and the contacts of broken
+   ones) carry across the vertical line at x; a bin holds its mean over the bin.
+   The undamaged ply at the same matrix strain carries k (r0 - l0) in each
+   horizontal spring: n = N / N0 is the fraction of its load the ply still
+   carries. Once a crack relieves the ply beside it, that ply shrinks towards
+   its free length and its load falls to nothing, at the crack and between
+   cracks alike; the crack's opening stays. So cracks are counted by their
+   openings between relieved stretches of ply (relief_cracks), the load is the
+   measure of how much the ply still carries (saturation).
+------------------------------------------------------------------------- */
+
+#ifndef PYROCRACK_PLY_LOAD_H
+#define PYROCRACK_PLY_LOAD_H
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "pyrocrack_weibull.h"
+
+namespace pyrocrack::load {
+
+// The x-force a bond of tension T along (dx, dy) passes across any vertical line it crosses.
+inline double axial_force(double tension, double dx, double r)
+{
+  return r > 0.0 ? tension * std::fabs(dx) / r : 0.0;
+}
+
+// What a horizontal spring of the undamaged ply carries at the same matrix strain: the ply's
+// x positions are held at the lattice spacing r0 and it shrinks freely in y, so the horizontal
+// springs are stretched from l0 to r0 and the diagonals are at their rest length (unloaded).
+inline double undamaged_tension(double k, double r0, double l0)
+{
+  return k * (r0 - l0);
+}
+
+// A horizontal spring of the lattice (rows along x) against a diagonal one (at +-60 degrees).
+inline bool is_horizontal(double dx, double dy)
+{
+  return std::fabs(dy) < std::fabs(dx);
+}
+
+// count equal bins over [lo, hi] (or the periodic line of that length), as close to `wanted`
+// wide as fits
+struct Bins {
+  double lo = 0.0, width = 1.0;
+  int count = 0;
+  bool periodic = false;
+
+  static Bins over(double lo, double hi, double wanted, bool periodic)
+  {
+    Bins bins;
+    bins.lo = lo;
+    bins.periodic = periodic;
+    bins.count = std::max(1, (int) std::lround((hi - lo) / wanted));
+    bins.width = hi > lo ? (hi - lo) / bins.count : wanted;
+    return bins;
+  }
+  double centre(int b) const { return lo + (b + 0.5) * width; }
+  double length() const { return count * width; }
+
+  // f(bin, fraction of the bin covered) for each bin that [xa, xb] (xa <= xb) overlaps; on a
+  // periodic line the interval may cross its ends
+  template <class F> void for_each_overlap(double xa, double xb, F &&f) const
+  {
+    if (periodic) {
+      const double shift = std::floor((xa - lo) / length()) * length();
+      xa -= shift;
+      xb -= shift;
+      if (xb > lo + length()) {
+        overlaps(lo, xb - length(), f);
+        xb = lo + length();
+      }
+    }
+    overlaps(xa, xb, f);
+  }
+
+ private:
+  template <class F> void overlaps(double xa, double xb, F &f) const
+  {
+    const int first = std::max(0, (int) std::floor((xa - lo) / width));
+    const int last = std::min(count - 1, (int) std::floor((xb - lo) / width));
+    for (int b = first; b <= last; ++b) {
+      const double covered = std::min(xb, lo + (b + 1) * width) - std::max(xa, lo + b * width);
+      if (covered > 0.0) f(b, covered / width);
+    }
+  }
+};
+
+// Sums of doubles rounded to multiples of `quantum` and added as 64-bit integers: integer
+// addition is associative, so a sum reduced over any number of ranks in any order has the
+// same bits, and so does every decision taken from it.
+class ExactSums {
+ public:
+  ExactSums() = default;
+  // quantum: the resolution, e.g. 2^-40 of the largest value one term can take
+  void reset(int n, double quantum_)
+  {
+    quantum = quantum_;
+    sums.assign(n, 0);
+  }
+  // false when the term is too large for the integers (only a nonsensical quantum does that)
+  bool add(int i, double value)
+  {
+    const double units = std::nearbyint(value / quantum);
+    if (!(std::fabs(units) < 0x1.0p61)) return false;
+    sums[i] += (std::int64_t) units;
+    return true;
+  }
+  double value(int i) const { return (double) sums[i] * quantum; }
+  std::vector<std::int64_t> &raw() { return sums; }
+  int size() const { return (int) sums.size(); }
+
+ private:
+  double quantum = 1.0;
+  std::vector<std::int64_t> sums;
+};
+
+// The ply's x-strain relative to its held length, in units of the matrix's free shrinkage
+// strain: e = 0 where the ply is held at the lattice spacing (undamaged), -1 where it has
+// shrunk freely (relaxed), e > 0 only where a crack has opened. A horizontal spring spanning
+// dx (lattice length r0) adds (dx - r0) / dx of strain over its span: summed over the rows,
+// the bin holds the mean displacement gradient, exact for any zig-zag of the crack.
+inline double span_strain(double dx, double r0)
+{
+  return dx > 0.0 ? (dx - r0) / dx : 0.0;
+}
+inline double free_shrinkage(double r0, double l0)
+{
+  return (r0 - l0) / r0;
+}
+
+// An opening: a run of bins [first, last] where e > 0, its opening in units of the free
+// shrinkage (the length of ply whose shrinkage it takes up, sum of e times the bin width), and
+// its position (the e-weighted mean of the bin centres).
+struct Opening {
+  int first, last;
+  double opening, x;
+};
+
+// A stretch of ply between two openings (or an opening and an end): its bins, the contraction
+// it took (minus the sum of e times the width) and how far it relaxed at most (its least e).
+struct Stretch {
+  int first, last;    // empty when last < first
+  double contraction, least;
+  bool empty() const { return last < first; }
+};
+
+inline std::vector<Opening> find_openings(const std::vector<double> &e, const Bins &bins)
+{
+  std::vector<Opening> openings;
+  const int n = (int) e.size();
+  for (int b = 0; b < n;) {
+    if (!(e[b] > 0.0)) {
+      ++b;
+      continue;
+    }
+    Opening o{b, b, 0.0, 0.0};
+    double weighted = 0.0;
+    for (; b < n && e[b] > 0.0; ++b) {
+      o.last = b;
+      o.opening += e[b] * bins.width;
+      weighted += e[b] * bins.centre(b);
+    }
+    o.x = weighted / (o.opening / bins.width);
+    openings.push_back(o);
+  }
+  return openings;
+}
+
+// the stretches before, between and after the openings: one more than there are openings
+inline std::vector<Stretch> stretches_between(const std::vector<double> &e, const Bins &bins,
+                                              const std::vector<Opening> &openings)
+{
+  std::vector<Stretch> stretches;
+  int first = 0;
+  for (std::size_t k = 0; k <= openings.size(); ++k) {
+    const int last = k < openings.size() ? openings[k].first - 1 : (int) e.size() - 1;
+    Stretch s{first, last, 0.0, 0.0};
+    for (int b = first; b <= last; ++b) {
+      s.contraction -= e[b] * bins.width;
+      s.least = std::min(s.least, e[b]);
+    }
+    stretches.push_back(s);
+    if (k < openings.size()) first = openings[k].last + 1;
+  }
+  return stretches;
+}
+
+// A segmentation crack by what it does: an opening between two stretches of ply that it has
+// relieved. Relieved: each stretch has somewhere shrunk by more than `relaxed` (1/2: closer to
+// free than to held) of its free shrinkage, which a held ply does only beside a crack through
+// it; and the opening takes up at least `share` (1/2) of the shrinkage due to it, half of each
+// neighbouring stretch's contraction (the other half is its other neighbour's), so that a small
+// opening inside a segment that another crack relieved is not counted. An opening at an end of
+// the ply (an empty stretch beside it) is the ply's end coming loose, not a crack in it.
+inline bool relieves(const Opening &opening, const Stretch &before, const Stretch &after,
+                     double relaxed, double share)
+{
+  if (before.empty() || after.empty()) return false;
+  if (before.least > -relaxed || after.least > -relaxed) return false;
+  return opening.opening >= share * 0.5 * (before.contraction + after.contraction);
+}
+
+// The counted cracks of a strain profile e, in order along x (on a periodic line: from the
+// first bin that is not open, positions wrapped into the line).
+inline std::vector<Opening> relief_cracks(const std::vector<double> &e, const Bins &bins,
+                                          double relaxed, double share)
+{
+  int start = 0;
+  if (bins.periodic) {
+    while (start < (int) e.size() && e[start] > 0.0) ++start;
+    if (start == (int) e.size()) return {};    // open everywhere: no ply between openings
+  }
+  std::vector<double> rotated(e.begin() + start, e.end());
+  rotated.insert(rotated.end(), e.begin(), e.begin() + start);
+  Bins shifted = bins;
+  shifted.lo = bins.lo + start * bins.width;
+
+  const auto openings = find_openings(rotated, shifted);
+  auto stretches = stretches_between(rotated, shifted, openings);
+  if (bins.periodic && !openings.empty()) {
+    // the stretches after the last opening and before the first are one stretch of the ring
+    Stretch &first = stretches.front(), &last = stretches.back();
+    const Stretch ring{first.first, first.last + (last.last - last.first + 1),
+                       first.contraction + last.contraction, std::min(first.least, last.least)};
+    first = last = ring;
+  }
+  std::vector<Opening> cracks;
+  for (std::size_t k = 0; k < openings.size(); ++k)
+    if (relieves(openings[k], stretches[k], stretches[k + 1], relaxed, share)) {
+      Opening c = openings[k];
+      if (bins.periodic && c.x >= bins.lo + bins.length()) c.x -= bins.length();
+      c.first = (c.first + start) % (int) e.size();
+      c.last = (c.last + start) % (int) e.size();
+      cracks.push_back(c);
+    }
+  return cracks;
+}
+
+}    // namespace pyrocrack::load
+
+#endif
