@@ -144,7 +144,7 @@ int side_index(const char *word)
 ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), bond(nullptr), side_bit{}, outside(0u), outside_given(false),
     thickness_user(0.0), length_user(0.0), periodic_x(false), span_rule(SPAN_INSIDE),
-    join_rhombus(false), segmentation_rule(SEG_RELIEF), bin_wanted(0.0), relaxed(0.5), share(0.5),
+    join_rhombus(false), segmentation_rule(SEG_RELIEF), bin_wanted(0.0),
     analysed_step(-1), nmax(0), maxbond(0), xall(nullptr), nstored(nullptr),
     stored_partner(nullptr), stored_type(nullptr), crack_of_atom(nullptr), maxlocal(0),
     local_rows(nullptr), nlocal_rows(0), local_rows_current(false), profile_rows(nullptr)
@@ -222,14 +222,17 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
       bin_wanted = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (bin_wanted <= 0.0) error->all(FLERR, iarg + 1, "Compute crack/cluster: bin must be > 0");
       iarg += 2;
-    } else if (strcmp(arg[iarg], "relaxed") == 0 || strcmp(arg[iarg], "share") == 0) {
+    } else if (strcmp(arg[iarg], "relaxed") == 0 || strcmp(arg[iarg], "share") == 0 ||
+               strcmp(arg[iarg], "cut") == 0) {
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, "compute crack/cluster " + std::string(arg[iarg]), error);
       const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
       if (value <= 0.0 || value > 1.0)
         error->all(FLERR, iarg + 1, "Compute crack/cluster: {} must be in (0, 1], not {}",
                    arg[iarg], value);
-      (strcmp(arg[iarg], "relaxed") == 0 ? relaxed : share) = value;
+      (strcmp(arg[iarg], "relaxed") == 0 ? relief.relaxed
+           : strcmp(arg[iarg], "share") == 0 ? relief.share
+                                              : relief.cut) = value;
       iarg += 2;
     } else if (strcmp(arg[iarg], "thickness") == 0 || strcmp(arg[iarg], "length") == 0) {
       if (iarg + 2 > narg)
@@ -352,7 +355,8 @@ unsigned ComputeCrackCluster::boundary_rows_of(int mask) const
 bool ComputeCrackCluster::is_keyword(const char *word) const
 {
   for (const char *k : {"matrix", "interface", "top", "bottom", "left", "right", "outside", "join",
-                        "span", "thickness", "length", "segmentation", "bin", "relaxed", "share"})
+                        "span", "thickness", "length", "segmentation", "bin", "relaxed", "share",
+                        "cut"})
     if (strcmp(word, k) == 0) return true;
   return false;
 }
@@ -885,16 +889,18 @@ void ComputeCrackCluster::reduce_profile()
   };
   work.load.assign(bins.count, nan);
   work.strain.assign(bins.count, nan);
-  std::vector<double> held_outside(bins.count, 0.0);
+  // bins without ply (a periodic box wider than the ply) count as held and unloaded
+  std::vector<double> strain(bins.count, 0.0), load(bins.count, 0.0);
   for (int b = 0; b < bins.count; ++b) {
     if (total(b, P_COVERED) <= 0.0) continue;    // no ply here
     const double undamaged = total(b, P_UNDAMAGED), shrinkage = total(b, P_SHRINKAGE);
     // at zero strain the ply is undamaged and held, the limits of both ratios
     work.load[b] = undamaged > 0.0 ? total(b, P_CARRIED) / undamaged : 1.0;
     work.strain[b] = shrinkage > 0.0 ? total(b, P_STRAIN) / shrinkage : 0.0;
-    held_outside[b] = work.strain[b];
+    strain[b] = work.strain[b];
+    load[b] = work.load[b];
   }
-  work.relief = pyrocrack::load::relief_cracks(held_outside, bins, relaxed, share);
+  work.relief = pyrocrack::load::relief_cracks(strain, load, bins, relief);
 }
 
 /* ----------------------------------------------------------------------
@@ -971,8 +977,8 @@ void ComputeCrackCluster::fill_global_vector(const double *total, const double *
   vector[V_NCRACKS] = total[S_NCRACKS];
   vector[V_NOPEN] = total[S_NOPEN];
   const double nrelief = (double) work.relief.size();
-  const bool relief = segmentation_rule == SEG_RELIEF;
-  vector[V_NSEG] = relief ? nrelief : total[S_NSEG];
+  const bool by_relief = segmentation_rule == SEG_RELIEF;
+  vector[V_NSEG] = by_relief ? nrelief : total[S_NSEG];
   vector[V_SEG_DENSITY] = ratio(vector[V_NSEG] * t, l);
   vector[V_LARGEST] = maxima[M_LARGEST];
   vector[V_AREA] = area;
@@ -986,7 +992,7 @@ void ComputeCrackCluster::fill_global_vector(const double *total, const double *
   vector[V_DELAM_TOP_LENGTH] = l * ratio(total[S_IFACE_TOP_BROKEN], total[S_IFACE_TOP]);
   vector[V_DELAM_BOTTOM] = total[S_IFACE_BOTTOM_BROKEN];
   vector[V_DELAM_BOTTOM_LENGTH] = l * ratio(total[S_IFACE_BOTTOM_BROKEN], total[S_IFACE_BOTTOM]);
-  const double spacing = relief
+  const double spacing = by_relief
       ? (work.relief.empty() ? 0.0
                              : crack::mean_spacing(work.relief.front().x, work.relief.back().x,
                                                    nrelief, periodic_x ? l : 0.0))
@@ -1004,7 +1010,7 @@ void ComputeCrackCluster::fill_global_vector(const double *total, const double *
     undamaged += work.profile.value(PROFILE_SUMS * b + P_UNDAMAGED);
     if (std::isnan(work.strain[b])) continue;
     ply_bins += 1.0;
-    if (work.strain[b] <= -relaxed) relieved_bins += 1.0;
+    if (work.strain[b] <= -relief.relaxed) relieved_bins += 1.0;
   }
   vector[V_LOAD] = undamaged > 0.0 ? carried / undamaged : 1.0;
   vector[V_NSEG_RELIEF] = nrelief;

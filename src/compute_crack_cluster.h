@@ -85,7 +85,7 @@ class ComputeCrackCluster : public Compute {
   // the strain profile; cluster: the crack clusters that span (span and join decide)
   enum SegmentationRule { SEG_RELIEF, SEG_CLUSTER } segmentation_rule;
   double bin_wanted;         // profile bin width as given, 0: the lattice spacing
-  double relaxed, share;     // relief thresholds (pyrocrack::load::relieves)
+  pyrocrack::load::Relief relief;    // its thresholds (pyrocrack::load::relieves)
   pyrocrack::load::Bins bins;
 
   bigint analysed_step;

@@ -155,35 +155,43 @@ inline double free_shrinkage(double r0, double l0)
 }
 
 // An opening: a run of bins [first, last] where e > 0, its opening in units of the free
-// shrinkage (the length of ply whose shrinkage it takes up, sum of e times the bin width), and
-// its position (the e-weighted mean of the bin centres).
+// shrinkage (the length of ply whose shrinkage it takes up, sum of e times the bin width), its
+// position (the e-weighted mean of the bin centres) and the least load fraction through it.
 struct Opening {
   int first, last;
-  double opening, x;
+  double opening, x, load;
 };
 
 // A stretch of ply between two openings (or an opening and an end): its bins, the contraction
-// it took (minus the sum of e times the width) and how far it relaxed at most (its least e).
+// it took (minus the sum of e times the width), how far it relaxed at most (its least e) and
+// the most load fraction it carries.
 struct Stretch {
   int first, last;    // empty when last < first
-  double contraction, least;
+  double contraction, least, load;
   bool empty() const { return last < first; }
 };
 
-inline std::vector<Opening> find_openings(const std::vector<double> &e, const Bins &bins)
+// The thresholds of relieves(), each 1/2 by default (docs/compute_crack_cluster.rst).
+struct Relief {
+  double relaxed = 0.5, share = 0.5, cut = 0.5;
+};
+
+inline std::vector<Opening> find_openings(const std::vector<double> &e,
+                                          const std::vector<double> &n, const Bins &bins)
 {
   std::vector<Opening> openings;
-  const int n = (int) e.size();
-  for (int b = 0; b < n;) {
+  const int size = (int) e.size();
+  for (int b = 0; b < size;) {
     if (!(e[b] > 0.0)) {
       ++b;
       continue;
     }
-    Opening o{b, b, 0.0, 0.0};
+    Opening o{b, b, 0.0, 0.0, n[b]};
     double weighted = 0.0;
-    for (; b < n && e[b] > 0.0; ++b) {
+    for (; b < size && e[b] > 0.0; ++b) {
       o.last = b;
       o.opening += e[b] * bins.width;
+      o.load = std::min(o.load, n[b]);
       weighted += e[b] * bins.centre(b);
     }
     o.x = weighted / (o.opening / bins.width);
@@ -193,17 +201,19 @@ inline std::vector<Opening> find_openings(const std::vector<double> &e, const Bi
 }
 
 // the stretches before, between and after the openings: one more than there are openings
-inline std::vector<Stretch> stretches_between(const std::vector<double> &e, const Bins &bins,
+inline std::vector<Stretch> stretches_between(const std::vector<double> &e,
+                                              const std::vector<double> &n, const Bins &bins,
                                               const std::vector<Opening> &openings)
 {
   std::vector<Stretch> stretches;
   int first = 0;
   for (std::size_t k = 0; k <= openings.size(); ++k) {
     const int last = k < openings.size() ? openings[k].first - 1 : (int) e.size() - 1;
-    Stretch s{first, last, 0.0, 0.0};
+    Stretch s{first, last, 0.0, 0.0, 0.0};
     for (int b = first; b <= last; ++b) {
       s.contraction -= e[b] * bins.width;
       s.least = std::min(s.least, e[b]);
+      s.load = std::max(s.load, n[b]);
     }
     stretches.push_back(s);
     if (k < openings.size()) first = openings[k].last + 1;
@@ -211,48 +221,65 @@ inline std::vector<Stretch> stretches_between(const std::vector<double> &e, cons
   return stretches;
 }
 
-// A segmentation crack by what it does: an opening between two stretches of ply that it has
-// relieved. Relieved: each stretch has somewhere shrunk by more than `relaxed` (1/2: closer to
-// free than to held) of its free shrinkage, which a held ply does only beside a crack through
-// it; and the opening takes up at least `share` (1/2) of the shrinkage due to it, half of each
-// neighbouring stretch's contraction (the other half is its other neighbour's), so that a small
-// opening inside a segment that another crack relieved is not counted. An opening at an end of
-// the ply (an empty stretch beside it) is the ply's end coming loose, not a crack in it.
+// A segmentation crack by what it does: an opening that takes up its share of the ply's
+// shrinkage and relieves the ply's load. Its share: at least `share` of the shrinkage due to it,
+// half of each neighbouring stretch's contraction (the other half is its other neighbour's; the
+// openings together take up all of it), so that a small opening inside a segment that another
+// crack relieved is not counted. Relieving the load, either way:
+// - the ply beside it has given up its load: each stretch has somewhere shrunk by more than
+//   `relaxed` of its free shrinkage (a horizontal spring carries 1 + e of its undamaged load, so
+//   1/2: it carries less than half, closer to free than to held), which a held ply does only
+//   beside a crack through it; the only sign left once the ply is relieved, when the load is
+//   nothing at the cracks and between them alike;
+// - the load through it is at most `cut` of what the ply carries on either side of it (1/2: it
+//   takes out more than it lets through), the sign of a crack whose bridges still hold while
+//   the ply beside it carries its load.
+// An opening at an end of the ply (an empty stretch beside it) is the ply's end coming loose,
+// not a crack in it.
 inline bool relieves(const Opening &opening, const Stretch &before, const Stretch &after,
-                     double relaxed, double share)
+                     const Relief &thresholds)
 {
   if (before.empty() || after.empty()) return false;
-  if (before.least > -relaxed || after.least > -relaxed) return false;
-  return opening.opening >= share * 0.5 * (before.contraction + after.contraction);
+  if (opening.opening < thresholds.share * 0.5 * (before.contraction + after.contraction))
+    return false;
+  const bool relaxed = before.least <= -thresholds.relaxed && after.least <= -thresholds.relaxed;
+  const bool cut = opening.load <= thresholds.cut * std::min(before.load, after.load);
+  return relaxed || cut;
 }
 
 // The counted cracks of a strain profile e, in order along x (on a periodic line: from the
 // first bin that is not open, positions wrapped into the line).
-inline std::vector<Opening> relief_cracks(const std::vector<double> &e, const Bins &bins,
-                                          double relaxed, double share)
+inline std::vector<Opening> relief_cracks(const std::vector<double> &e,
+                                          const std::vector<double> &n, const Bins &bins,
+                                          const Relief &thresholds)
 {
   int start = 0;
   if (bins.periodic) {
     while (start < (int) e.size() && e[start] > 0.0) ++start;
     if (start == (int) e.size()) return {};    // open everywhere: no ply between openings
   }
-  std::vector<double> rotated(e.begin() + start, e.end());
-  rotated.insert(rotated.end(), e.begin(), e.begin() + start);
+  const auto rotate = [start](const std::vector<double> &v) {
+    std::vector<double> r(v.begin() + start, v.end());
+    r.insert(r.end(), v.begin(), v.begin() + start);
+    return r;
+  };
+  const std::vector<double> strain = rotate(e), load = rotate(n);
   Bins shifted = bins;
   shifted.lo = bins.lo + start * bins.width;
 
-  const auto openings = find_openings(rotated, shifted);
-  auto stretches = stretches_between(rotated, shifted, openings);
+  const auto openings = find_openings(strain, load, shifted);
+  auto stretches = stretches_between(strain, load, shifted, openings);
   if (bins.periodic && !openings.empty()) {
     // the stretches after the last opening and before the first are one stretch of the ring
     Stretch &first = stretches.front(), &last = stretches.back();
     const Stretch ring{first.first, first.last + (last.last - last.first + 1),
-                       first.contraction + last.contraction, std::min(first.least, last.least)};
+                       first.contraction + last.contraction, std::min(first.least, last.least),
+                       std::max(first.load, last.load)};
     first = last = ring;
   }
   std::vector<Opening> cracks;
   for (std::size_t k = 0; k < openings.size(); ++k)
-    if (relieves(openings[k], stretches[k], stretches[k + 1], relaxed, share)) {
+    if (relieves(openings[k], stretches[k], stretches[k + 1], thresholds)) {
       Opening c = openings[k];
       if (bins.periodic && c.x >= bins.lo + bins.length()) c.x -= bins.length();
       c.first = (c.first + start) % (int) e.size();

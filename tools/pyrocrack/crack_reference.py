@@ -12,13 +12,16 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from . import dump
+from . import dump, ply_load
 
 # names of the global vector entries, in the compute's order
 VECTOR = ["nbonds", "nbroken", "fraction", "ncracks", "nopen", "nseg", "seg_density", "largest",
           "area", "area0", "area_closed", "area_open", "porosity", "porosity_closed",
           "porosity_open", "delam_top", "delam_top_length", "delam_bottom",
-          "delam_bottom_length", "spacing", "thickness", "length", "pieces", "segments"]
+          "delam_bottom_length", "spacing", "thickness", "length", "pieces", "segments",
+          "load", "nseg_relief", "seg_density_relief", "nseg_cluster", "seg_density_cluster",
+          "relieved"]
+ARRAY = ["x", "load", "carried", "strain", "crack"]
 LOCAL = ["atom1", "atom2", "crack", "segmentation", "open", "area", "xmid", "ymid"]
 SIDES = ("top", "bottom", "left", "right")
 
@@ -59,7 +62,8 @@ def read_dump_atoms(path):
 
 def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_length,
             outside=None, periodic=None, thickness=None, length=None, join="triangle",
-            span="inside"):
+            span="inside", laws=None, eps=0.0, segmentation="relief", bin=None, relaxed=0.5,
+            share=0.5, cut=0.5):
     """All outputs of compute crack/cluster for one configuration.
 
     atoms {id: (type, x, y)}; bonds [(type, a, b)]; ply: the compute group's atom IDs; sides
@@ -68,7 +72,12 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     cracks are open (default every side given); periodic: (xlo, xhi) of the box if x is periodic.
     join, span: the compute's keywords (rhombus: two crack tips one intact spring apart are one
     crack; reach: springs with an atom in the top or bottom row are left out, reaching them spans).
-    Returns {"vector": {name: value}, "local": rows sorted by atom IDs, "peratom": {id: crack}}.
+    laws {type: quasistatic.Spring or Contact} and the matrix strain eps give the profile along
+    x (tools/pyrocrack/ply_load.py) with bins about `bin` wide (default the largest r0 of the
+    matrix springs), and from it the segmentation by relief (relaxed, share, cut); `segmentation`
+    (relief or cluster, the compute's keyword) picks which count is "nseg".
+    Returns {"vector": {name: value}, "local": rows sorted by atom IDs, "peratom": {id: crack},
+    "array": rows of the profile, as ARRAY}.
     """
     outside = set(sides) if outside is None else set(outside)
     xlo, periodic_length = (periodic[0], periodic[1] - periodic[0]) if periodic else (0.0, None)
@@ -178,15 +187,25 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
         return n, (l * n / total if total else 0.0)
 
     seg_x = sorted(comp_x[c] / comp_size[c] for c in seg)
-    if periodic_length:
-        spacing = l / len(seg) if seg else 0.0
+    if laws is None:
+        if segmentation == "relief":
+            raise ValueError("segmentation relief needs the bond laws (laws=...)")
+        array, relief_x, relieved = [], [], math.nan
     else:
-        spacing = (seg_x[-1] - seg_x[0]) / (len(seg) - 1) if len(seg) > 1 else 0.0
+        array, relief_x, relieved = ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws,
+                                                eps, bin, relaxed, share, cut, periodic)
+    nseg = len(relief_x) if segmentation == "relief" else len(seg)
+    if segmentation == "relief":
+        seg_x = relief_x
+    if periodic_length:
+        spacing = l / nseg if nseg else 0.0
+    else:
+        spacing = (seg_x[-1] - seg_x[0]) / (nseg - 1) if nseg > 1 else 0.0
     vector = {
         "nbonds": len(matrix_springs), "nbroken": len(cracks),
         "fraction": len(cracks) / len(matrix_springs) if matrix_springs else 0.0,
-        "ncracks": ncomp, "nopen": ncomp - len(closed), "nseg": len(seg),
-        "seg_density": len(seg) * t / l, "largest": int(comp_size.max()) if ncomp else 0,
+        "ncracks": ncomp, "nopen": ncomp - len(closed), "nseg": nseg,
+        "seg_density": nseg * t / l, "largest": int(comp_size.max()) if ncomp else 0,
         "area": area, "area0": area0, "area_closed": area_closed, "area_open": area_open,
         "porosity": (area - area0) / area, "porosity_closed": area_closed / area,
         "porosity_open": area_open / area,
@@ -196,6 +215,16 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
         "thickness": t, "length": l,
     }
     vector["pieces"], vector["segments"] = network_pieces(ply, bonds, matrix, sides)
+    carried = sum(row[2] for row in array)
+    undamaged = sum(row[5] for row in array)
+    in_ply = [row for row in array if not math.isnan(row[3])]
+    vector["load"] = carried / undamaged if undamaged > 0 else (1.0 if array else math.nan)
+    vector["nseg_relief"] = len(relief_x) if array else math.nan
+    vector["seg_density_relief"] = vector["nseg_relief"] * t / l
+    vector["nseg_cluster"] = len(seg)
+    vector["seg_density_cluster"] = len(seg) * t / l
+    vector["relieved"] = relieved / len(in_ply) if in_ply else math.nan
+    array = [row[:5] for row in array]
     local = []
     peratom = {i: 0 for i in atoms}
     for (a, b, _), lab, (area_ij, xmid, ymid) in zip(cracks, label, spring_values):
@@ -205,7 +234,54 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
         for i in (a, b):
             peratom[i] = cid if peratom[i] == 0 else min(peratom[i], cid)
     local.sort(key=lambda r: (r[0], r[1]))
-    return {"vector": vector, "local": local, "peratom": peratom}
+    return {"vector": vector, "local": local, "peratom": peratom, "array": array}
+
+
+def ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws, eps, width, relaxed, share, cut,
+                periodic):
+    """Rows (x, load fraction, load, strain over free shrinkage, crack flag, undamaged load) of
+    the compute's bins, the positions of the cracks by relief, and how many bins are relieved."""
+    ids = sorted(atoms)
+    positions = np.full((max(ids) + 1, 2), np.nan)
+    for i in ids:
+        positions[i] = atoms[i][1:]
+    springs = [(t, a, b) for t, a, b in bonds
+               if (t in matrix or t in matrix_broken) and a in ply and b in ply]
+    pairs = np.array([(a, b) for _, a, b in springs], dtype=int).reshape(-1, 2)
+    types = np.array([t for t, _, _ in springs], dtype=int)
+    width = width or max(laws[t].r0 for t in matrix)
+    if periodic:
+        lo, hi = periodic
+        period = (lo, hi - lo)
+    else:
+        xs = [atoms[i][1] for i in ply]
+        lo, hi = min(xs), max(xs)
+        period = None
+    count = max(1, math.floor((hi - lo) / width + 0.5))
+    edges = lo + (hi - lo) / count * np.arange(count + 1)
+    carried, undamaged = ply_load.profile(positions, pairs, types, laws, eps, matrix,
+                                          matrix_broken, edges, period)
+    strain = ply_load.strain_profile(positions, pairs, types, laws, eps, matrix, matrix_broken,
+                                     edges, period)
+    load = np.where(np.isnan(strain), np.nan,
+                    np.divide(carried, undamaged, out=np.ones_like(carried), where=undamaged > 0))
+    ranges, _, counted = ply_load.relief_cracks(np.nan_to_num(strain), edges[1] - edges[0],
+                                                relaxed, share, periodic=bool(periodic),
+                                                load=np.nan_to_num(load), cut=cut)
+    centres = 0.5 * (edges[1:] + edges[:-1])
+    flag = np.zeros(count)
+    crack_x = []
+    for (first, last), is_crack in zip(ranges, counted):
+        if not is_crack:
+            continue
+        bins = np.arange(first, last + 1) if first <= last else np.r_[first:count, 0:last + 1]
+        flag[bins] = 1.0
+        x = np.where(bins < first, centres[bins] + (hi - lo), centres[bins])
+        centre = np.sum(strain[bins] * x) / np.sum(strain[bins])
+        crack_x.append(centre - (hi - lo) if periodic and centre >= hi else centre)
+    relieved = int(np.sum(strain[~np.isnan(strain)] <= -relaxed))
+    rows = [list(row) for row in zip(centres, load, carried, strain, flag, undamaged)]
+    return rows, sorted(crack_x), relieved
 
 
 def network_pieces(ply, bonds, matrix, sides):

@@ -24,10 +24,21 @@ import numpy as np
 from scipy.signal import find_peaks, peak_prominences
 
 
-def axial_forces(positions, pairs, laws, types, eps):
-    """x-force each bond carries (tension positive), its x extent (lo, hi) and r, for springs
-    with the rest length at matrix strain eps and repulsive contacts."""
+def spans(positions, pairs, period=None):
+    """Each bond's separation from its smaller-ID atom (the nearest image on a line periodic
+    in x with period (xlo, length)) and its x extent (lo, hi)."""
+    pairs = np.sort(pairs, axis=1)
     delta = positions[pairs[:, 1]] - positions[pairs[:, 0]]
+    if period is not None:
+        delta[:, 0] -= period[1] * np.round(delta[:, 0] / period[1])
+    start = positions[pairs[:, 0], 0]
+    return delta, np.minimum(start, start + delta[:, 0]), np.maximum(start, start + delta[:, 0])
+
+
+def axial_forces(positions, pairs, laws, types, eps, period=None):
+    """x-force each bond carries (tension positive), its x extent (lo, hi) and separation, for
+    springs with the rest length at matrix strain eps and repulsive contacts."""
+    delta, lo, hi = spans(positions, pairs, period)
     r = np.linalg.norm(delta, axis=1)
     tension = np.zeros(len(pairs))
     for t, law in laws.items():
@@ -37,41 +48,47 @@ def axial_forces(positions, pairs, laws, types, eps):
         else:
             tension[on] = -law.kc * np.clip(law.d - r[on], 0.0, None)
     fx = tension * np.abs(delta[:, 0]) / np.where(r > 0, r, 1.0)
-    x = positions[pairs, 0]
-    return fx, x.min(axis=1), x.max(axis=1), delta
+    return fx, lo, hi, delta
 
 
-def bin_means(edges, lo, hi, value):
-    """Per bin [edges[b], edges[b+1]): the sum of value * overlap / width."""
+def bin_means(edges, lo, hi, value, period=None):
+    """Per bin [edges[b], edges[b+1]): the sum of value * overlap / width (on a periodic line
+    an interval past an end also covers the bins at the other end)."""
     width = np.diff(edges)
     out = np.zeros(len(width))
-    for b in range(len(width)):
-        overlap = np.clip(np.minimum(hi, edges[b + 1]) - np.maximum(lo, edges[b]), 0.0, None)
-        out[b] = np.sum(value * overlap) / width[b]
+    shifts = (0.0,) if period is None else (-period[1], 0.0, period[1])
+    for shift in shifts:
+        a, b = lo + shift, hi + shift
+        for k in range(len(width)):
+            overlap = np.clip(np.minimum(b, edges[k + 1]) - np.maximum(a, edges[k]), 0.0, None)
+            out[k] += np.sum(value * overlap) / width[k]
     return out
 
 
-def profile(positions, pairs, types, laws, eps, matrix, broken, edges):
+def _per_spring(laws, types, matrix, broken, eps):
+    """Per bond: the lattice length r0, the undamaged tension k (r0 - l0) and the free
+    shrinkage (r0 - l0) / r0 of its spring type (a contact: of the spring it broke from)."""
+    r0, force0, free = (np.zeros(len(types)) for _ in range(3))
+    for t in set(types.tolist()):
+        spring = t if t in matrix else next(s for s in matrix if laws[s].broken == t)
+        law = laws[spring]
+        l0 = law.rest_length(eps)
+        on = types == t
+        r0[on], force0[on], free[on] = law.r0, law.k * (law.r0 - l0), (law.r0 - l0) / law.r0
+    return r0, force0, free
+
+
+def profile(positions, pairs, types, laws, eps, matrix, broken, edges, period=None):
     """(N, N0) per bin for the matrix spring types `matrix` and their contact types `broken`."""
     springs = np.isin(types, list(matrix) + list(broken))
     pairs, types = pairs[springs], types[springs]
-    fx, lo, hi, delta = axial_forces(positions, pairs, laws, types, eps)
-    carried = bin_means(edges, lo, hi, fx)
+    fx, lo, hi, delta = axial_forces(positions, pairs, laws, types, eps, period)
+    carried = bin_means(edges, lo, hi, fx, period)
     horizontal = np.abs(delta[:, 1]) < np.abs(delta[:, 0])
-    force0 = np.zeros(len(pairs))
-    r0 = np.zeros(len(pairs))
-    for t in matrix:
-        law = laws[t]
-        on = types == t
-        force0[on], r0[on] = law.k * (law.r0 - law.rest_length(eps)), law.r0
-    for t in broken:
-        spring = next(s for s in matrix if laws[s].broken == t)
-        law = laws[spring]
-        on = types == t
-        force0[on], r0[on] = law.k * (law.r0 - law.rest_length(eps)), law.r0
+    r0, force0, _ = _per_spring(laws, types, matrix, broken, eps)
     mid = 0.5 * (lo + hi)
     undamaged = bin_means(edges, (mid - 0.5 * r0)[horizontal], (mid + 0.5 * r0)[horizontal],
-                          force0[horizontal])
+                          force0[horizontal], period)
     return carried, undamaged
 
 
@@ -90,51 +107,57 @@ def relief_dips(n, relief=0.5, floor=0.0):
     return dips, ratio, counted
 
 
-def strain_profile(positions, pairs, types, laws, eps, matrix, broken, edges):
+def strain_profile(positions, pairs, types, laws, eps, matrix, broken, edges, period=None):
     """e per bin: the mean x-strain of the ply's rows against the held lattice, over the free
-    shrinkage (horizontal matrix springs, intact and broken)."""
+    shrinkage (horizontal matrix springs, intact and broken); NaN where no spring lies."""
     springs = np.isin(types, list(matrix) + list(broken))
     pairs, types = pairs[springs], types[springs]
-    delta = positions[pairs[:, 1]] - positions[pairs[:, 0]]
+    delta, lo, hi = spans(positions, pairs, period)
     horizontal = np.abs(delta[:, 1]) < np.abs(delta[:, 0])
-    pairs, types = pairs[horizontal], types[horizontal]
-    x = positions[pairs, 0]
-    lo, hi = x.min(axis=1), x.max(axis=1)
-    r0 = np.zeros(len(pairs))
-    free = np.zeros(len(pairs))
-    for t in set(types.tolist()):
-        spring = t if t in matrix else next(s for s in matrix if laws[s].broken == t)
-        law = laws[spring]
-        r0[types == t] = law.r0
-        free[types == t] = (law.r0 - law.rest_length(eps)) / law.r0
+    lo, hi, types = lo[horizontal], hi[horizontal], types[horizontal]
+    r0, _, free = _per_spring(laws, types, matrix, broken, eps)
     dx = hi - lo
-    strain = bin_means(edges, lo, hi, (dx - r0) / dx)
-    shrink = bin_means(edges, lo, hi, free)
-    return np.divide(strain, shrink, out=np.zeros_like(strain), where=shrink > 0)
+    strain = bin_means(edges, lo, hi, (dx - r0) / dx, period)
+    shrink = bin_means(edges, lo, hi, free, period)
+    covered = bin_means(edges, lo, hi, np.ones(len(dx)), period)
+    e = np.divide(strain, shrink, out=np.zeros_like(strain), where=shrink > 0)
+    return np.where(covered > 0, e, np.nan)
 
 
-def relief_cracks(e, width, relaxed=0.5, share=0.5, periodic=False):
-    """Bin ranges (first, last) of the openings of e that are segmentation cracks, and the
-    openings' sizes (in lengths of ply), for all openings: (ranges, opening, counted)."""
+def relief_cracks(e, width, relaxed=0.5, share=0.5, periodic=False, load=None, cut=0.5):
+    """Bin ranges (first, last) of the openings of e, their sizes (in lengths of ply), and which
+    are segmentation cracks: (ranges, opening, counted). With the load fraction per bin, an
+    opening whose least load is at most `cut` of the most load of both stretches beside it is
+    relieving too."""
     e = np.asarray(e, dtype=float)
+    n = np.zeros_like(e) if load is None else np.asarray(load, dtype=float)
     shift = 0
     if periodic:
         closed = np.flatnonzero(~(e > 0))
         if not len(closed):
             return [], np.array([]), np.array([], dtype=bool)
         shift = closed[0]
-        e = np.roll(e, -shift)
+        e, n = np.roll(e, -shift), np.roll(n, -shift)
     is_open = np.concatenate([[False], e > 0, [False]]).astype(int)
     starts = np.flatnonzero(np.diff(is_open) == 1)
     ends = np.flatnonzero(np.diff(is_open) == -1)          # one past the last open bin
     opening = np.array([e[a:b].sum() * width for a, b in zip(starts, ends)])
+    through = np.array([n[a:b].min() for a, b in zip(starts, ends)])
     cuts = np.concatenate([[0], np.column_stack([starts, ends]).ravel(), [len(e)]])
-    pieces = [e[cuts[2 * k]:cuts[2 * k + 1]] for k in range(len(starts) + 1)]
+    pieces = [slice(cuts[2 * k], cuts[2 * k + 1]) for k in range(len(starts) + 1)]
+    strain = [e[p] for p in pieces]
+    carried = [n[p] for p in pieces]
     if periodic and len(starts):
-        pieces[0] = pieces[-1] = np.concatenate([pieces[-1], pieces[0]])
-    contraction = np.array([-p.sum() * width for p in pieces])
-    least = np.array([p.min() if len(p) else np.inf for p in pieces])
-    counted = ((least[:-1] <= -relaxed) & (least[1:] <= -relaxed)
-               & (opening >= share * 0.5 * (contraction[:-1] + contraction[1:])))
+        strain[0] = strain[-1] = np.concatenate([strain[-1], strain[0]])
+        carried[0] = carried[-1] = np.concatenate([carried[-1], carried[0]])
+    contraction = np.array([-p.sum() * width for p in strain])
+    least = np.array([p.min() if len(p) else np.inf for p in strain])
+    most = np.array([p.max() if len(p) else -np.inf for p in carried])
+    present = np.array([len(p) > 0 for p in strain])
+    beside = present[:-1] & present[1:]
+    takes_share = opening >= share * 0.5 * (contraction[:-1] + contraction[1:])
+    relieved = (least[:-1] <= -relaxed) & (least[1:] <= -relaxed)
+    cut_through = (through <= cut * np.minimum(most[:-1], most[1:])) if load is not None else False
+    counted = beside & takes_share & (relieved | cut_through)
     ranges = [((a + shift) % len(e), (b - 1 + shift) % len(e)) for a, b in zip(starts, ends)]
     return ranges, opening, counted

@@ -37,7 +37,7 @@ def lattice(nx, ny, broken=(), beams=False):
 def analyse(atoms, bonds, ply, sides, l0=1.0, **kwargs):
     return ref.analyse(atoms, bonds, ply=ply, sides=sides, matrix={MATRIX}, interface={IFACE},
                        broken_of={MATRIX: BROKEN, IFACE: IFACE_BROKEN},
-                       rest_length={MATRIX: l0, IFACE: l0}, **kwargs)
+                       rest_length={MATRIX: l0, IFACE: l0}, segmentation="cluster", **kwargs)
 
 
 def vertical(ids, nx, ny, c):

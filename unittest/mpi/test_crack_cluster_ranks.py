@@ -1,13 +1,16 @@
 """compute crack/cluster against the Python reference (tools/pyrocrack/crack_reference.py) at 1, 2
 and 4 ranks: every global, local and per-atom output, on lattices with spanning straight and
 zig-zag cracks, parallel cracks one spacing apart, micro-cracks, cracks touching one side,
-delaminations, a crack across the periodic boundary and a random pattern."""
+delaminations, a crack across the periodic boundary and a random pattern; the profile along x
+(global array) and the segmentation by relief to the last bit at every rank count."""
+import math
 import pathlib
 import random
 
 import harness
 from crack_lattice import BROKEN, INTERFACE, MATRIX, SIDE_INTERFACE, Lattice
 from pyrocrack import crack_reference as ref
+from pyrocrack.quasistatic import Contact, Spring
 
 EPS = {MATRIX: 0.08, INTERFACE: 0.05, SIDE_INTERFACE: 0.0}
 R0, RCORE = 1.0, 0.3
@@ -34,6 +37,8 @@ dump dl all local 1 local.dump c_cc[*]
 dump_modify dl format float %.17g
 dump da all custom 1 atoms.dump id c_cc
 dump_modify da format float %.17g
+fix profile all ave/time 1 1 1 c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] mode vector &
+  file profile.txt format " %.17g"
 run 0
 """
 
@@ -109,19 +114,34 @@ def run_case(name, lat, nprocs, grid, options, newton_bond="on"):
     lines = log.splitlines()
     header = next(n for n, line in enumerate(lines) if line.split()[:1] == ["Step"])
     vector = [float(v) for v in lines[header + 1].split()[1:]]
-    return vector, ref.read_dump_local(workdir / "local.dump"), ref.read_dump_atoms(workdir / "atoms.dump")
+    return (vector, ref.read_dump_local(workdir / "local.dump"),
+            ref.read_dump_atoms(workdir / "atoms.dump"), read_profile(workdir / "profile.txt"))
+
+
+def read_profile(path):
+    """Rows of the last output of fix ave/time mode vector (without the row index)."""
+    rows = [line.split() for line in path.read_text().splitlines() if not line.startswith("#")]
+    blocks, k = [], 0
+    while k < len(rows):
+        n = int(rows[k][1])
+        blocks.append([[float(v) for v in row[1:]] for row in rows[k + 1:k + 1 + n]])
+        k += 1 + n
+    return blocks[-1]
 
 
 def reference(lat, data_path, matrix, interface, **kwargs):
     atoms, bonds, xbounds = ref.read_data(data_path)
     rest = {t: RCORE + (R0 - RCORE) * (1.0 - EPS[t]) for t in EPS}
+    laws = {t: Spring(100.0, 1e9, 4.0, R0, RCORE, BROKEN[t]) for t in EPS}
+    laws.update({BROKEN[t]: Contact(100.0, 0.6) for t in EPS})
     return ref.analyse(atoms, bonds, ply=lat.ply, sides=lat.sides, matrix=matrix,
                        interface=interface, broken_of=BROKEN, rest_length=rest,
+                       laws=laws, eps=EPS[MATRIX],
                        periodic=xbounds if lat.periodic else None, **kwargs)
 
 
 def compare(name, got, want):
-    vector, local, peratom = got
+    vector, local, peratom, profile = got
     check(len(vector) == len(ref.VECTOR), f"{name}: global vector has {len(ref.VECTOR)} entries")
     bad = [f"{k}={v!r} (reference {want['vector'][k]!r})" for k, v in zip(ref.VECTOR, vector)
            if not close(v, want["vector"][k])]
@@ -133,6 +153,20 @@ def compare(name, got, want):
     check(exact and approx, f"{name}: local rows (atoms, crack IDs, flags, areas, midpoints) equal")
     check(peratom == {k: float(v) for k, v in want["peratom"].items()},
           f"{name}: per-atom crack IDs equal")
+    same = len(profile) == len(want["array"]) and all(
+        all(close(a, b) or (math.isnan(a) and math.isnan(b)) for a, b in zip(g, w))
+        for g, w in zip(profile, want["array"]))
+    check(same, f"{name}: the profile along x ({len(profile)} bins) equals the reference")
+
+
+def identical(name, got, first):
+    """The profile, the relief count and the load of another rank count, to the last bit."""
+    check(got[3] == first[3] or all(
+        all(a == b or (math.isnan(a) and math.isnan(b)) for a, b in zip(g, w))
+        for g, w in zip(got[3], first[3])), f"{name}: the profile has the same bits as on 1 rank")
+    for entry in ("load", "nseg_relief", "relieved"):
+        k = ref.VECTOR.index(entry)
+        check(got[0][k] == first[0][k], f"{name}: {entry} has the same bits as on 1 rank")
 
 
 def test_crack_cluster_equals_the_reference_at_1_2_4_ranks():
@@ -145,11 +179,12 @@ def test_crack_cluster_equals_the_reference_at_1_2_4_ranks():
         results[name] = run_case(name, lat, nprocs, grid, options)
     want = reference(lat, "open_np1_xx1/lattice.data", matrix={MATRIX}, interface={INTERFACE, SIDE_INTERFACE})
     v = want["vector"]
-    check(v["nseg"] == 4 and v["largest"] > 10, f"reference: 4 segmentation cracks ({v['nseg']})")
+    check(v["nseg_cluster"] == 4 and v["largest"] > 10, f"reference: 4 segmentation cracks by the cluster rule ({v['nseg_cluster']})")
     check(v["ncracks"] == 11, f"reference: 11 cracks ({v['ncracks']})")
     check(v["nopen"] == 6, f"reference: 6 open cracks ({v['nopen']})")
     for name, got in results.items():
         compare(name, got, want)
+        identical(name, got, results["open_np1_xx1"])
 
     got = run_case("open_newton_off", lat, 2, "1 2 1", options, newton_bond="off")
     compare("open_newton_off", got, want)
@@ -168,7 +203,9 @@ def test_crack_cluster_equals_the_reference_at_1_2_4_ranks():
         got = run_case(name, lat, nprocs, grid, options)
         want = reference(lat, f"{name}/lattice.data", matrix={MATRIX}, interface={INTERFACE})
         compare(name, got, want)
-    check(want["vector"]["nseg"] >= 1, "reference: the crack across the periodic boundary spans")
+        first = got if nprocs == 1 else first
+        identical(name, got, first)
+    check(want["vector"]["nseg_cluster"] >= 1, "reference: the crack across the periodic boundary spans")
 
     # the paper's rules on a pattern with bridged cracks, ladders and damage along the interfaces
     lat = scene_bridged(random.Random(7))
@@ -180,6 +217,8 @@ def test_crack_cluster_equals_the_reference_at_1_2_4_ranks():
         want = reference(lat, f"{name}/lattice.data", matrix={MATRIX},
                          interface={INTERFACE, SIDE_INTERFACE}, join="rhombus", span="reach")
         compare(name, got, want)
+        first = got if nprocs == 1 else first
+        identical(name, got, first)
     strict = reference(lat, f"{name}/lattice.data", matrix={MATRIX},
                        interface={INTERFACE, SIDE_INTERFACE})
 
@@ -192,9 +231,9 @@ def test_crack_cluster_equals_the_reference_at_1_2_4_ranks():
                            interface={INTERFACE, SIDE_INTERFACE}, span="reach")
     check(spans_at(want, 6.75) and not spans_at(reach_only, 6.75),
           "reference: the crack with one intact diagonal spans with join rhombus only")
-    check(strict["vector"]["nseg"] < want["vector"]["nseg"],
+    check(strict["vector"]["nseg_cluster"] < want["vector"]["nseg_cluster"],
           "reference: damage along the interface rows merges two segmentation cracks into one "
-          f"by the strict rules ({strict['vector']['nseg']} < {want['vector']['nseg']})")
+          f"by the strict rules ({strict['vector']['nseg_cluster']} < {want['vector']['nseg_cluster']})")
 
     assert not failures, "\n".join(failures)
 

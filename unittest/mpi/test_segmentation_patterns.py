@@ -1,0 +1,262 @@
+"""Segmentation by relief (compute crack/cluster's default) on hand-made crack patterns, each
+with a count that can be argued: a ply of 96 x 12 fibres on rigid bars (the flagship's
+constraints: bottom bar fixed, the others rigid in y only, every bar held in x), the matrix
+shrunk by eps, the springs unbreakable, the lattice relaxed by minimize. The profile and the
+count against the Python reference (tools/pyrocrack/crack_reference.py, ply_load.py) from the
+relaxed positions, and the same bits at 1, 2 and 4 ranks from the relaxed state's data file."""
+import math
+import pathlib
+import random
+
+import harness
+from crack_lattice import BROKEN, INTERFACE, MATRIX, SIDE_INTERFACE, Lattice
+from pyrocrack import crack_reference as ref
+from pyrocrack.quasistatic import Contact, Spring
+
+NX, NY = 120, 20
+EPS = 0.02
+R0, RCORE = 1.0, 0.8134    # the flagship's lattice spacing and fibre diameter (v_f = 0.6)
+ROW = math.sqrt(3.0) / 2.0
+THICKNESS = (NY - 1) * ROW
+XC = 60.25                 # a quarter spacing past a fibre of the even rows: no fibre on it
+
+RELAX = """
+units lj
+dimension 2
+boundary f f p
+atom_style bond
+processors {grid}
+read_data {data}
+bond_style spring/weibull seed 7
+bond_coeff 1 spring 100 1e9 4 {r0} {rcore} broken 4 eps {eps}
+bond_coeff 2 spring 100 1e9 4 {r0} {rcore} broken 5 eps {eps}
+bond_coeff 3 spring 100 1e9 4 {r0} {rcore} broken 6 eps {eps}
+bond_coeff 4*6 contact 100 {rcore}
+comm_modify cutoff 3.0
+{groups}
+{relax}
+compute cc ply crack/cluster interface 2 3 top gtop bottom gbottom left gleft right gright
+compute strict ply crack/cluster interface 2 3 top gtop bottom gbottom left gleft right gright &
+  segmentation cluster
+thermo_style custom step c_cc[*] c_strict[6]
+thermo_modify format float %.17g
+fix profile all ave/time 1 1 1 c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] mode vector &
+  file profile.txt format " %.17g"
+dump da all custom 1 atoms.dump id type x y
+dump_modify da format float %.17g
+compute bonds all property/local batom1 batom2 btype
+dump db all local 1 bonds.dump c_bonds[1] c_bonds[2] c_bonds[3]
+dump_modify db colname 1 batom1 colname 2 batom2 colname 3 btype
+run 0
+write_data relaxed.data nocoeff
+"""
+
+MINIMIZE = """
+fix hold_x beam setforce 0.0 NULL 0.0
+fix hold_bottom bottom_beam setforce NULL 0.0 NULL
+fix top_bar top_beam aveforce NULL 0.0 NULL
+fix left_bar left_beam aveforce NULL 0.0 NULL
+fix right_bar right_beam aveforce NULL 0.0 NULL
+min_style cg
+minimize 0.0 1e-12 50000 500000
+"""
+
+failures = []
+
+
+def check(condition, message):
+    if not condition:
+        failures.append(message)
+        print("FAIL:", message)
+    else:
+        print("ok:", message)
+
+
+def bar_groups(lat):
+    """The ply's side groups and the four bars (beam atoms by row and column)."""
+    bars = {"bottom_beam": [], "top_beam": [], "left_beam": [], "right_beam": []}
+    for (c, r), atom in lat.ids.items():
+        if lat.kind[atom] != 2:
+            continue
+        name = ("bottom_beam" if r < 0 else "top_beam" if r >= NY else
+                "left_beam" if c < 0 else "right_beam")
+        bars[name].append(atom)
+    lines = [lat.group_commands(), "group beam type 2"]
+    for name, ids in bars.items():
+        for start in range(0, len(ids), 50):
+            lines.append(f"group {name} id " + " ".join(map(str, ids[start:start + 50])))
+    return "\n".join(lines)
+
+
+def break_interface_rows(lat):
+    """Every matrix spring with a fibre of the top or bottom row."""
+    rows = lat.sides["top"] | lat.sides["bottom"]
+    for key, t in lat.bond_type.items():
+        if t == MATRIX and (key[0] in rows or key[1] in rows):
+            lat.bond_type[key] = BROKEN[MATRIX]
+
+
+def restore(lat, row, x):
+    """Make the horizontal spring of `row` across x intact again (a bridge)."""
+    c = math.floor(x - 0.5 * (row % 2))
+    a, b = lat.ids[(c, row)], lat.ids[(c + 1, row)]
+    lat.bond_type[(min(a, b), max(a, b))] = MATRIX
+
+
+def patterns():
+    """name -> (lattice, count by relief and why)."""
+    out = {}
+    lat = Lattice(NX, NY)
+    out["undamaged"] = (lat, 0)
+    lat = Lattice(NX, NY)
+    lat.break_line(XC)
+    out["through"] = (lat, 1)
+    lat = Lattice(NX, NY)
+    lat.break_line(XC)
+    restore(lat, NY // 2, XC)
+    out["bridged by one spring"] = (lat, 1)
+    lat = Lattice(NX, NY)
+    lat.break_line(XC)
+    restore(lat, NY // 3, XC)
+    restore(lat, 2 * NY // 3, XC)
+    out["bridged by two springs"] = (lat, 1)
+    lat = Lattice(NX, NY)
+    fork = 0.6 * THICKNESS    # the trunk from the bottom interface to 60 % of the thickness
+    lat.break_line(XC, ymax=fork + 0.5 * ROW)
+    lat.break_line(XC - 0.6 * fork, slope=0.6, ymin=fork - 0.5 * ROW)
+    lat.break_line(XC + 0.6 * fork, slope=-0.6, ymin=fork - 0.5 * ROW)
+    out["branching near the top interface"] = (lat, 1)
+    lat = Lattice(NX, NY)
+    lat.break_line(XC - 0.25 * THICKNESS)
+    lat.break_line(XC + 0.25 * THICKNESS)
+    out["two through-cracks half a thickness apart"] = (lat, 2)
+    lat = Lattice(NX, NY)
+    lat.break_line(XC, ymax=0.5 * THICKNESS)
+    out["a crack through half the thickness"] = (lat, 0)
+    lat = Lattice(NX, NY)
+    lat.break_random(0.15, random.Random(11))
+    out["diffuse damage, 15 % of the springs"] = (lat, 0)
+    lat = Lattice(NX, NY)
+    break_interface_rows(lat)
+    out["damage along the interface rows"] = (lat, 0)
+    return out
+
+
+def run(workdir, lat, nprocs=1, grid="* * 1", data=None):
+    workdir = pathlib.Path(workdir)
+    workdir.mkdir(parents=True, exist_ok=True)
+    if data is None:
+        lat.write_data(workdir / "lattice.data", random.Random(1))
+        data, relax = "lattice.data", MINIMIZE
+    else:
+        relax = ""
+    deck = RELAX.format(grid=grid, data=data, r0=R0, rcore=RCORE, eps=EPS, groups=bar_groups(lat),
+                        relax=relax)
+    log = harness.run_lmp(deck, nprocs, workdir)
+    lines = log.splitlines()
+    header = max(n for n, line in enumerate(lines) if line.split()[:1] == ["Step"])
+    values = [float(v) for v in lines[header + 1].split()[1:]]
+    return values, read_profile(workdir / "profile.txt")
+
+
+def read_profile(path):
+    rows = [line.split() for line in path.read_text().splitlines() if not line.startswith("#")]
+    blocks, k = [], 0
+    while k < len(rows):
+        n = int(rows[k][1])
+        blocks.append([[float(v) for v in row[1:]] for row in rows[k + 1:k + 1 + n]])
+        k += 1 + n
+    return blocks[-1]
+
+
+def reference(workdir, lat):
+    """The reference's analysis of the relaxed positions (atom dump) and bond types."""
+    workdir = pathlib.Path(workdir)
+    _, _, data = ref.dump.snapshot_at(workdir / "atoms.dump")
+    atoms = {int(i): (int(t), x, y) for i, t, x, y in data}
+    _, _, data = ref.dump.snapshot_at(workdir / "bonds.dump")
+    bonds = [(int(t), int(a), int(b)) for a, b, t in data]
+    laws = {t: Spring(100.0, 1e9, 4.0, R0, RCORE, BROKEN[t]) for t in BROKEN}
+    laws.update({b: Contact(100.0, RCORE) for b in BROKEN.values()})
+    rest = {t: RCORE + (R0 - RCORE) * (1.0 - EPS) for t in BROKEN}
+    return ref.analyse(atoms, bonds, ply=lat.ply, sides=lat.sides, matrix={MATRIX},
+                       interface={INTERFACE, SIDE_INTERFACE}, broken_of=BROKEN, rest_length=rest,
+                       laws=laws, eps=EPS)
+
+
+def close(a, b, tol=1e-9):
+    return (math.isnan(a) and math.isnan(b)) or abs(a - b) <= tol * max(1.0, abs(a), abs(b))
+
+
+def test_hand_made_patterns_have_their_counts():
+    nseg, load = ref.VECTOR.index("nseg"), ref.VECTOR.index("load")
+    for name, (lat, want) in patterns().items():
+        folder = name.replace(" ", "_").replace(",", "").replace("%", "pc")
+        values, profile = run(folder, lat)
+        check(values[nseg] == want, f"{name}: {values[nseg]:g} segmentation cracks by relief "
+              f"(want {want}); cluster rule (span inside) {values[-1]:g}, load "
+              f"{values[load]:.4f}")
+        expected = reference(folder, lat)
+        v = expected["vector"]
+        check(close(values[load], v["load"], 1e-7) and values[nseg] == v["nseg"],
+              f"{name}: load {values[load]:.9f} and count equal the reference "
+              f"({v['load']:.9f}, {v['nseg']})")
+        same = all(all(close(a, b, 1e-6) for a, b in zip(g, w))
+                   for g, w in zip(profile, expected["array"]))
+        check(same and len(profile) == len(expected["array"]),
+              f"{name}: the profile ({len(profile)} bins) equals the reference")
+        if name == "undamaged":
+            # the side bars hold the height of the ply's end columns (their atoms keep the
+            # lattice's row distance), and through the rigid top bar the whole ply stays a little
+            # taller than free: its diagonals carry some x-force, n is 3-6 % above 1 here (96 of
+            # them per end column at the flagship's 800 x 20); without side bars it is exactly 1
+            # (test_undamaged_ply_carries_the_undamaged_load)
+            inside = [row for row in profile if THICKNESS < row[0] < NX - 1 - THICKNESS]
+            check(all(1.0 <= row[1] < 1.07 and abs(row[3]) < 0.02 for row in inside),
+                  "undamaged: the ply away from its ends is held (|e| < 0.02) and carries the "
+                  "undamaged load plus what the side bars' height adds (1 <= n < 1.07)")
+        if name == "through":
+            bottom = min(row[1] for row in profile)
+            check(bottom < 0.05, f"through: the load falls to {bottom:.3g} of the undamaged at "
+                  "the crack")
+    assert not failures, "\n".join(failures)
+
+
+def test_undamaged_ply_carries_the_undamaged_load():
+    """Periodic in x, no side bars: the ply shrinks freely in y, its diagonals rest, and each
+    horizontal spring carries k (r0 - l0): n = 1 and e = 0 in every bin."""
+    lat = Lattice(NX, NY, periodic=True)
+    workdir = pathlib.Path("undamaged_periodic")
+    workdir.mkdir(exist_ok=True)
+    lat.write_data(workdir / "lattice.data", random.Random(1))
+    groups = "\n".join([lat.group_commands(), "group beam type 2"] +
+                       [f"group bottom_beam id {' '.join(str(lat.ids[(c, -1)]) for c in range(NX))}",
+                        f"group top_beam id {' '.join(str(lat.ids[(c, NY)]) for c in range(NX))}"])
+    deck = RELAX.format(grid="* * 1", data="lattice.data", r0=R0, rcore=RCORE, eps=EPS,
+                        groups=groups, relax=MINIMIZE.replace("fix left_bar", "#").replace(
+                            "fix right_bar", "#"))
+    deck = deck.replace("boundary f f p", "boundary p f p").replace(
+        "left gleft right gright", "")
+    harness.run_lmp(deck, 1, workdir)
+    profile = read_profile(workdir / "profile.txt")
+    worst = max(abs(row[1] - 1.0) for row in profile)
+    check(worst < 1e-6 and all(abs(row[3]) < 1e-6 for row in profile),
+          f"periodic, undamaged: n = 1 in every bin (worst {worst:.2g}) and e = 0")
+    assert not failures, "\n".join(failures)
+
+
+def test_same_bits_at_1_2_4_ranks():
+    lat = patterns()["two through-cracks half a thickness apart"][0]
+    lat.break_random(0.05, random.Random(5))
+    run("ranks_relax", lat)
+    data = str((pathlib.Path("ranks_relax") / "relaxed.data").resolve())
+    first = run("ranks_np1", lat, 1, "* * 1", data)
+    for nprocs, grid in [(2, "2 1 1"), (4, "4 1 1"), (4, "2 2 1")]:
+        got = run(f"ranks_np{nprocs}_{grid.replace(' ', '')}", lat, nprocs, grid, data)
+        exact = ["nbonds", "nbroken", "ncracks", "nseg", "nseg_relief", "nseg_cluster", "load",
+                 "relieved", "pieces", "segments"]
+        differ = [k for k in exact if got[0][ref.VECTOR.index(k)] != first[0][ref.VECTOR.index(k)]]
+        check(not differ, f"{nprocs} ranks ({grid}): counts, load and relieved fraction have the "
+              f"same bits ({', '.join(differ) or 'all equal'})")
+        check(got[1] == first[1], f"{nprocs} ranks ({grid}): the profile has the same bits")
+    assert not failures, "\n".join(failures)
