@@ -144,7 +144,7 @@ int side_index(const char *word)
 ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), bond(nullptr), side_bit{}, outside(0u), outside_given(false),
     thickness_user(0.0), length_user(0.0), periodic_x(false), span_rule(SPAN_INSIDE),
-    join_rhombus(false), segmentation_rule(SEG_RELIEF), bin_wanted(0.0),
+    join_rhombus(false), segmentation_rule(SEG_RELIEF), bin_wanted(0.0), bins_unknown(false),
     analysed_step(-1), nmax(0), maxbond(0), xall(nullptr), nstored(nullptr),
     stored_partner(nullptr), stored_type(nullptr), crack_of_atom(nullptr), maxlocal(0),
     local_rows(nullptr), nlocal_rows(0), local_rows_current(false), profile_rows(nullptr)
@@ -290,8 +290,8 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
 
 /* ----------------------------------------------------------------------
    bins of about the wanted width (default: the lattice spacing of the bond style, the
-   resolution of the lattice) over the x extent of the group's atoms, the ends of its
-   horizontal springs; over the box when x is periodic
+   resolution of the lattice) over the box along x: the same bins for a compute defined on the
+   undamaged scene and for one defined after read_restart of a damaged one
 ------------------------------------------------------------------------- */
 
 void ComputeCrackCluster::choose_bins()
@@ -300,31 +300,13 @@ void ComputeCrackCluster::choose_bins()
   if (wanted == 0.0) {
     auto *springs = dynamic_cast<BondSpringWeibull *>(force->bond_match("spring/weibull"));
     for (int t = 1; springs && t <= atom->nbondtypes; ++t)
-      if (springs->is_spring(t) && (matrix_listed[t] || !std::count(matrix_listed.begin(),
-                                                                    matrix_listed.end(), 1)))
-        wanted = std::max(wanted, springs->lattice_spacing(t));
-    if (wanted <= 0.0)
-      error->all(FLERR,
-                 "Compute crack/cluster: the lattice spacing is not known yet (bond_style "
-                 "spring/weibull and its bond_coeff come first), so give the profile's bin width "
-                 "(keyword bin)");
+      if (springs->is_spring(t)) wanted = std::max(wanted, springs->lattice_spacing(t));
+    // without it init() stops: with the bond style's message, or this one
+    bins_unknown = wanted <= 0.0;
+    if (bins_unknown) wanted = 1.0;
   }
-  if (domain->xperiodic) {
-    bins = pyrocrack::load::Bins::over(domain->boxlo[0], domain->boxhi[0], wanted, true);
-    return;
-  }
-  double extent[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-  for (int i = 0; i < atom->nlocal; ++i)
-    if (atom->mask[i] & groupbit) {
-      extent[0] = std::min(extent[0], atom->x[i][0]);
-      extent[1] = std::min(extent[1], -atom->x[i][0]);
-    }
-  double all[2];
-  MPI_Allreduce(extent, all, 2, MPI_DOUBLE, MPI_MIN, world);
-  if (all[0] > -all[1])
-    error->all(FLERR, "Compute crack/cluster: group {} has no atoms to lay the profile's bins over",
-               group->names[igroup]);
-  bins = pyrocrack::load::Bins::over(all[0], -all[1], wanted, false);
+  bins = pyrocrack::load::Bins::over(domain->boxlo[0], domain->boxhi[0], wanted,
+                                     domain->xperiodic != 0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -404,6 +386,11 @@ void ComputeCrackCluster::init()
                  SIDE_NAME[s]);
     side_bit[s] = group->bitmask[igroup_side];
   }
+  if (bins_unknown)
+    error->all(FLERR,
+               "Compute crack/cluster: the lattice spacing was not known when the compute was "
+               "defined (bond_style spring/weibull and its bond_coeff come first), so give the "
+               "profile's bin width (keyword bin)");
   check_side_groups();
   classify_bond_types();
   if (join_rhombus) require_rhombus_ghosts();

@@ -85,6 +85,7 @@ class ComputeCrackCluster : public Compute {
   // the strain profile; cluster: the crack clusters that span (span and join decide)
   enum SegmentationRule { SEG_RELIEF, SEG_CLUSTER } segmentation_rule;
   double bin_wanted;         // profile bin width as given, 0: the lattice spacing
+  bool bins_unknown;         // no lattice spacing when the compute was defined
   pyrocrack::load::Relief relief;    // its thresholds (pyrocrack::load::relieves)
   pyrocrack::load::Bins bins;
 

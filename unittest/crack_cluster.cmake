@@ -1,6 +1,7 @@
 # compute crack/cluster: the LAMMPS-free graph and porosity logic, the compute through the C++
 # API, and every output against the Python reference at 1, 2 and 4 ranks.
 pyrocrack_physics_test(test_crack_graph test_crack_graph.cpp)
+pyrocrack_physics_test(test_ply_load test_ply_load.cpp)
 pyrocrack_lammps_test(test_compute_crack_cluster test_compute_crack_cluster.cpp)
 pyrocrack_mpi_test(crack_cluster_ranks mpi/test_crack_cluster_ranks.py)
 # segmentation by relief on hand-made crack patterns, relaxed, against the reference and ranks

@@ -90,18 +90,20 @@ TEST_F(ComputeCrackClusterTest, NetworkPiecesCountSegmentsOfTheIntactNetwork)
     command("displace_atoms pulled move 0.3 0 0 units box");
     command("run 1 post no");
     analyse("top top bottom bottom left left right right");
+    // element 28: the cluster rule's count (element 6 is the count by relief, which needs a
+    // matrix shrinkage to relieve; tested in mpi/test_segmentation_patterns.py)
     if (bottom_holds) {
-      EXPECT_DOUBLE_EQ(out(6), 0.0);
+      EXPECT_DOUBLE_EQ(out(28), 0.0);
       EXPECT_DOUBLE_EQ(out(23), 1.0);
       EXPECT_DOUBLE_EQ(out(24), 1.0);
       command("compute paper all crack/cluster top top bottom bottom left left right right "
               "span reach");
       command("run 0 post no");
-      EXPECT_DOUBLE_EQ(evaluate("c_paper[6]"), 1.0);
+      EXPECT_DOUBLE_EQ(evaluate("c_paper[28]"), 1.0);
       EXPECT_DOUBLE_EQ(evaluate("c_paper[23]"), 1.0);
     } else {
       EXPECT_DOUBLE_EQ(out(2), 8.0 + 7.0);    // a horizontal spring per row, a diagonal per band
-      EXPECT_DOUBLE_EQ(out(6), 1.0);
+      EXPECT_DOUBLE_EQ(out(28), 1.0);
       EXPECT_DOUBLE_EQ(out(23), 2.0);
       EXPECT_DOUBLE_EQ(out(24), 2.0);
     }
@@ -156,7 +158,7 @@ TEST_F(ComputeCrackClusterTest, WorksUnderBondStyleHybrid)
   EXPECT_DOUBLE_EQ(out(1), 11 * 8 + 7 * 23 - (11 + 11 + 23));
   EXPECT_DOUBLE_EQ(out(2), 6.0 + 6.0);
   EXPECT_DOUBLE_EQ(out(4), 1.0);
-  EXPECT_DOUBLE_EQ(out(6), 0.0);
+  EXPECT_DOUBLE_EQ(out(28), 0.0);
 }
 
 TEST_F(ComputeCrackClusterTest, RecomputedWhenTheConfigurationChanges)
@@ -190,7 +192,7 @@ TEST_F(ComputeCrackClusterTest, ReusedStorageGivesWhatAFreshComputeGives)
     command("compute fresh all crack/cluster " + options);
     command("run 0 post no");
     EXPECT_GT(out(2), 0.0);    // broken springs
-    for (int n = 1; n <= 24; ++n)
+    for (int n = 1; n <= 30; ++n)
       EXPECT_EQ(out(n), evaluate(fmt::format("c_fresh[{}]", n))) << "element " << n << change;
     command("uncompute fresh");
   }
@@ -203,8 +205,16 @@ TEST_F(ComputeCrackClusterTest, OutputKindsAndUserLengths)
   Compute *cc = lmp->modify->get_compute_by_id("cc");
   ASSERT_NE(cc, nullptr);
   EXPECT_EQ(cc->vector_flag, 1);
-  EXPECT_EQ(cc->size_vector, 24);
+  EXPECT_EQ(cc->size_vector, 30);
   EXPECT_EQ(cc->extvector, 0);
+  EXPECT_EQ(cc->array_flag, 1);    // the profile along x: 12 bins of the 12-spacing periodic box
+  EXPECT_EQ(cc->size_array_rows, 12);
+  EXPECT_EQ(cc->size_array_cols, 5);
+  EXPECT_EQ(cc->extarray, 0);
+  EXPECT_NEAR(evaluate("c_cc[3][1]"), -0.01 + 2.5, 1e-12);    // the third bin's centre
+  EXPECT_DOUBLE_EQ(evaluate("c_cc[3][2]"), 1.0);    // zero strain: undamaged and held
+  EXPECT_DOUBLE_EQ(evaluate("c_cc[3][4]"), 0.0);
+  EXPECT_DOUBLE_EQ(out(25), 1.0);
   EXPECT_EQ(cc->peratom_flag, 1);
   EXPECT_EQ(cc->size_peratom_cols, 0);
   EXPECT_EQ(cc->local_flag, 1);
@@ -234,6 +244,15 @@ TEST_F(ComputeCrackClusterTest, Errors)
                       "outside side left has no group");
   EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom outside 3"),
                       "outside needs one or more of top, bottom, left, right");
+  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom segmentation "
+                              "visible"),
+                      "segmentation must be relief or cluster, not visible");
+  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom bin -1"),
+                      "bin must be > 0");
+  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom relaxed 1.5"),
+                      "relaxed must be in .0, 1., not 1.5");
+  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom cut 0"),
+                      "cut must be in .0, 1., not 0");
 
   command("compute cc all crack/cluster top top bottom bottom");
   EXPECT_LAMMPS_ERROR(command("run 0 post no"),
@@ -271,6 +290,16 @@ TEST_F(ComputeCrackClusterTest, Errors)
   command("bond_coeff * 100 1.0");
   command("compute cc all crack/cluster top top bottom bottom");
   EXPECT_LAMMPS_ERROR(command("run 0 post no"), "requires bond_style spring/weibull");
+  command("uncompute cc");
+  // defined before the springs' coefficients: their lattice spacing sets the bins
+  command("compute cc all crack/cluster top top bottom bottom");
+  command("bond_style spring/weibull seed 5");
+  command("bond_coeff 1 spring 100 1 4 1.0 0.4 broken 2");
+  command("bond_coeff 2 contact 100 0.5");
+  command("bond_coeff 3 spring 100 1 4 1.0 0.4 broken 4");
+  command("bond_coeff 4 contact 100 0.5");
+  EXPECT_LAMMPS_ERROR(command("run 0 post no"),
+                      "lattice spacing was not known when the compute was defined");
 
   reopen();
   commands(R"(

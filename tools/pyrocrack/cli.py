@@ -99,10 +99,10 @@ def cmd_snapshot(args):
         if args.strips is not None and args.strips < 1:
             raise InputError(f"--strips must be 1 or more, not {args.strips}")
         step, counts = snapshot.render_cracks(args.dump, args.cracks, args.bonds, args.png,
-                                              args.step, args.strips)
+                                              args.step, args.strips, args.profile, args.log)
     else:
-        if args.bonds or args.strips:
-            raise InputError("--bonds and --strips go with --cracks")
+        if args.bonds or args.strips or args.profile or args.log:
+            raise InputError("--bonds, --strips, --profile and --log go with --cracks")
         step = snapshot.render(args.dump, args.png, args.color, args.step)
     print(f"wrote {args.png} (step {step})")
     return 0
@@ -189,6 +189,9 @@ def build_parser():
                       "--cracks: intact spring length, delaminations")
     snap.add_argument("--strips", type=int, default=None, help="with --cracks: draw the ply in "
                       "this many stacked strips (default: more than one for long plies)")
+    snap.add_argument("--profile", help="with --cracks: the deck's profile file "
+                      "(profile.pyrolysis): mark the segmentation cracks by relief")
+    snap.add_argument("--log", help="with --cracks: the deck's log, for eps/eps_c in the title")
     snap.set_defaults(func=cmd_snapshot)
 
     cut = sub.add_parser("cuts", help="how many intact springs hold the ply together across "

@@ -63,7 +63,7 @@ def read_dump_atoms(path):
 def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_length,
             outside=None, periodic=None, thickness=None, length=None, join="triangle",
             span="inside", laws=None, eps=0.0, segmentation="relief", bin=None, relaxed=0.5,
-            share=0.5, cut=0.5):
+            share=0.5, cut=0.5, box=None):
     """All outputs of compute crack/cluster for one configuration.
 
     atoms {id: (type, x, y)}; bonds [(type, a, b)]; ply: the compute group's atom IDs; sides
@@ -74,7 +74,8 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     crack; reach: springs with an atom in the top or bottom row are left out, reaching them spans).
     laws {type: quasistatic.Spring or Contact} and the matrix strain eps give the profile along
     x (tools/pyrocrack/ply_load.py) with bins about `bin` wide (default the largest r0 of the
-    matrix springs), and from it the segmentation by relief (relaxed, share, cut); `segmentation`
+    spring types) over the box's x bounds `box` (xlo, xhi; `periodic` when x is periodic), and
+    from it the segmentation by relief (relaxed, share, cut); `segmentation`
     (relief or cluster, the compute's keyword) picks which count is "nseg".
     Returns {"vector": {name: value}, "local": rows sorted by atom IDs, "peratom": {id: crack},
     "array": rows of the profile, as ARRAY}.
@@ -193,7 +194,7 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
         array, relief_x, relieved = [], [], math.nan
     else:
         array, relief_x, relieved = ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws,
-                                                eps, bin, relaxed, share, cut, periodic)
+                                                eps, bin, relaxed, share, cut, periodic, box)
     nseg = len(relief_x) if segmentation == "relief" else len(seg)
     if segmentation == "relief":
         seg_x = relief_x
@@ -238,7 +239,7 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
 
 
 def ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws, eps, width, relaxed, share, cut,
-                periodic):
+                periodic, box):
     """Rows (x, load fraction, load, strain over free shrinkage, crack flag, undamaged load) of
     the compute's bins, the positions of the cracks by relief, and how many bins are relieved."""
     ids = sorted(atoms)
@@ -249,14 +250,9 @@ def ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws, eps, width, rela
                if (t in matrix or t in matrix_broken) and a in ply and b in ply]
     pairs = np.array([(a, b) for _, a, b in springs], dtype=int).reshape(-1, 2)
     types = np.array([t for t, _, _ in springs], dtype=int)
-    width = width or max(laws[t].r0 for t in matrix)
-    if periodic:
-        lo, hi = periodic
-        period = (lo, hi - lo)
-    else:
-        xs = [atoms[i][1] for i in ply]
-        lo, hi = min(xs), max(xs)
-        period = None
+    width = width or max(law.r0 for law in laws.values() if hasattr(law, "rcore"))
+    lo, hi = periodic or box
+    period = (lo, hi - lo) if periodic else None
     count = max(1, math.floor((hi - lo) / width + 0.5))
     edges = lo + (hi - lo) / count * np.arange(count + 1)
     carried, undamaged = ply_load.profile(positions, pairs, types, laws, eps, matrix,

@@ -161,3 +161,24 @@ def relief_cracks(e, width, relaxed=0.5, share=0.5, periodic=False, load=None, c
     counted = beside & takes_share & (relieved | cut_through)
     ranges = [((a + shift) % len(e), (b - 1 + shift) % len(e)) for a, b in zip(starts, ends)]
     return ranges, opening, counted
+
+
+def read_profile(path):
+    """{step: array of rows (x, load fraction, load, strain, crack flag)} of the deck's profile
+    file (fix ave/time mode vector of compute crack/cluster's array). A resumed run appends to
+    it and repeats the steps after its restart file: the last block of a step is kept."""
+    from . import InputError, read_lines
+    blocks, lines, k = {}, [line.split() for line in read_lines(path)
+                            if line.strip() and not line.startswith("#")], 0
+    while k < len(lines):
+        try:
+            step, rows = int(lines[k][0]), int(lines[k][1])
+            block = np.array([[float(v) for v in row[1:]] for row in lines[k + 1:k + 1 + rows]])
+        except (IndexError, ValueError):
+            raise InputError(f"{path}: not a fix ave/time vector file at its block {len(blocks) + 1}"
+                             ) from None
+        if block.shape != (rows, 5):
+            break    # the last block of a killed run, cut short
+        blocks[step] = block
+        k += 1 + rows
+    return dict(sorted(blocks.items()))

@@ -777,10 +777,12 @@ def crack_analysis(solver, span="reach", join="rhombus"):
     ply = {int(i) for i, t in zip(scene.ids, scene.kinds) if t == PLY}
     rest = {t: law.rest_length(solver.eps) for t, law in scene.laws.items()
             if isinstance(law, Spring)}
+    box = [float(v) for v in box_lines(scene)[1].split()[:2]]
     return crack_reference.analyse(atoms, bonds, ply=ply, sides=sides_of(lattice), matrix={MATRIX},
                                    interface={INTERFACE},
                                    broken_of={MATRIX: MATRIX_BROKEN, INTERFACE: INTERFACE_BROKEN},
-                                   rest_length=rest, join=join, span=span)
+                                   rest_length=rest, join=join, span=span, laws=scene.laws,
+                                   eps=solver.eps, box=box)
 
 
 def box_lines(scene):
@@ -834,7 +836,8 @@ def eps_c(scene):
 
 TABLE_COLUMNS = ["Step", "eps", "eps/eps_c", "broken", "broken/bonds", "delaminated", "breaks",
                  "avalanches", "factorizations", "solves", "wall"]
-CRACK_COLUMNS = ["broken_reach", "cracks", "Nseg", "Nseg_t/l"]
+# Nseg by relief, as the deck's Nseg; Nseg_rule by the paper's cluster rule; load as the deck's
+CRACK_COLUMNS = ["broken_reach", "cracks", "Nseg", "Nseg_t/l", "Nseg_rule", "load"]
 
 
 def table_steps(schedule, log_steps, rows):
@@ -896,7 +899,8 @@ def run_command(folder, out=None, atoms=None, springs=None, bonds=None, data=Non
                       solver.factorizations, solver.solves, time.perf_counter() - start]
             if analysis:
                 v = analysis["vector"]
-                values += [v["nbroken"], v["ncracks"], v["nseg"], v["seg_density"]]
+                values += [v["nbroken"], v["ncracks"], v["nseg"], v["seg_density"],
+                           v["nseg_cluster"], v["load"]]
             table.write(" ".join(f"{x:.10g}" for x in values) + "\n")
             table.flush()
         if step in dump_steps:

@@ -14,7 +14,8 @@ KINDS = {
     "ends": ("0.55", "ply ends: {springs} broken interface spring{s}"),
     "delamination": ("tab:green", "delaminations: {springs} broken interface spring{s}"),
     "other": ("navy", "other cracks: {springs} spring{s} in {cracks} crack{c}"),
-    "segmentation": ("red", "segmentation cracks: {springs} spring{s} in {cracks} crack{c}"),
+    "segmentation": ("darkorange", "spanning clusters (the paper's rule): {springs} spring{s} in "
+                     "{cracks} crack{c}"),
 }
 
 
@@ -136,9 +137,40 @@ def strip_count(width, height):
     return 1 if aspect <= 25 else round(aspect / 8)
 
 
-def render_cracks(atom_dump, crack_dump, bond_dump, png, step=None, strips=None):
-    """Draw the broken springs of one timestep as crack segments over faint fibres.
-    Returns the timestep and {kind: (springs, cracks)}."""
+# the segmentation cracks by relief (compute crack/cluster's count), from the profile file
+RELIEF = ("red", "segmentation cracks by relief (the count): {cracks}")
+
+
+def relief_bands(profile_path, step):
+    """(x from, x to) of each opening counted as a segmentation crack at `step` in the deck's
+    profile file (bins flagged in column 5), widened to whole bins."""
+    from . import ply_load
+    profiles = ply_load.read_profile(profile_path)
+    if step not in profiles:
+        raise InputError(f"{profile_path}: no profile at step {step} (has "
+                         f"{', '.join(map(str, list(profiles)[:12]))})")
+    rows = profiles[step]
+    width = rows[1, 0] - rows[0, 0] if len(rows) > 1 else 1.0
+    flagged = np.concatenate([[0], rows[:, 4] > 0, [0]]).astype(int)
+    starts, ends = np.flatnonzero(np.diff(flagged) == 1), np.flatnonzero(np.diff(flagged) == -1)
+    return [(rows[a, 0] - 0.5 * width, rows[b - 1, 0] + 0.5 * width) for a, b in zip(starts, ends)]
+
+
+def strain_at(log, step):
+    """eps/eps_c of the thermo row at `step` of a deck's log, None if it has no such row."""
+    from . import logfile
+    for run in logfile.read_thermo(log):
+        if "eps/eps_c" in run and step in run["Step"]:
+            return run["eps/eps_c"][run["Step"].index(step)]
+    return None
+
+
+def render_cracks(atom_dump, crack_dump, bond_dump, png, step=None, strips=None, profile=None,
+                  log=None):
+    """Draw the broken springs of one timestep as crack segments over faint fibres, and with the
+    deck's profile file the segmentation cracks by relief as red bands across the ply; with its
+    log the title gives eps/eps_c. Returns the timestep and {kind: (springs, cracks)} (and
+    "relief": (0, cracks) with a profile)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -159,6 +191,7 @@ def render_cracks(atom_dump, crack_dump, bond_dump, png, step=None, strips=None)
         columns(bond_dump, bond_snapshot, ["batom1", "batom2", "btype"]))
     segments = {k: crack_segments(positions, pairs, spacing / math.sqrt(3.0))
                 for k, (pairs, _) in found.items()}
+    bands = relief_bands(profile, timestep) if profile else []
     fibre, beam = ply[ids], ~ply[ids]
 
     xlo, xhi = atom["x"].min() - spacing, atom["x"].max() + spacing
@@ -180,6 +213,11 @@ def render_cracks(atom_dump, crack_dump, bond_dump, png, step=None, strips=None)
         axes = figure.add_axes([left / width, bottom / height, axes_width / width,
                                 strip_height / height])
         low = xlo + k * strip_width
+        ply_y = atom["y"][fibre]
+        for a, b in bands:
+            axes.axvspan(a, b, ymin=0.0, ymax=1.0, color=RELIEF[0], alpha=0.18, lw=0)
+            axes.plot([0.5 * (a + b)], [ply_y.max() + 0.6 * spacing], marker="v",
+                      color=RELIEF[0], ms=5)
         axes.scatter(atom["x"][fibre], atom["y"][fibre], s=dot_size, c="0.82", linewidths=0)
         axes.scatter(atom["x"][beam], atom["y"][beam], s=dot_size, c="0.45", linewidths=0)
         for kind, (colour, _) in KINDS.items():
@@ -196,9 +234,15 @@ def render_cracks(atom_dump, crack_dump, bond_dump, png, step=None, strips=None)
     counts = {k: (len(pairs), cracks) for k, (pairs, cracks) in found.items()}
     handles = [Line2D([], [], color=colour, linewidth=2.5, label=legend_text(text, *counts[k]))
                for k, (colour, text) in reversed(KINDS.items())]
+    if profile:
+        counts["relief"] = (0, len(bands))
+        handles.insert(0, Line2D([], [], color=RELIEF[0], marker="v", linewidth=6, alpha=0.4,
+                                 label=RELIEF[1].format(cracks=len(bands))))
     handles += [Line2D([], [], color=c, marker="o", linestyle="", label=text)
                 for c, text in (("0.82", "fibres of the ply"), ("0.45", "rigid beams"))]
-    figure.suptitle(f"Broken springs at step {timestep} (mean intact spring length "
+    strain = strain_at(log, timestep) if log else None
+    when = f"ε^m/ε_c = {strain:.2f} (step {timestep})" if strain is not None else f"step {timestep}"
+    figure.suptitle(f"Broken springs at {when} (mean intact spring length "
                     f"s = {spacing:.3g}; crack segments of length s/$\\sqrt{{3}}$)",
                     y=1 - 0.15 / height)
     figure.legend(handles=handles, loc="upper center", ncol=3, fontsize=9, frameon=False,

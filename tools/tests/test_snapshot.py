@@ -108,8 +108,10 @@ def test_kinds_of_broken_springs_and_their_counts(dumps, tmp_path):
 
 def test_legend_text():
     text = snapshot.KINDS["segmentation"][1]
-    assert snapshot.legend_text(text, 1, 1) == "segmentation cracks: 1 spring in 1 crack"
-    assert snapshot.legend_text(text, 22, 3) == "segmentation cracks: 22 springs in 3 cracks"
+    assert snapshot.legend_text(text, 1, 1) == ("spanning clusters (the paper's rule): 1 spring "
+                                                "in 1 crack")
+    assert snapshot.legend_text(text, 22, 3) == ("spanning clusters (the paper's rule): 22 "
+                                                 "springs in 3 cracks")
 
 
 def test_long_plies_are_cut_into_strips():
@@ -156,10 +158,13 @@ def test_flagship_deck_counts_agree_with_its_thermo(lmp, tmp_path):
                     "log.lammps", "-screen", "none"], cwd=tmp_path, check=True)
     step, counts = snapshot.render_cracks(tmp_path / "dump.pyrolysis.atoms",
                                           tmp_path / "dump.pyrolysis.cracks",
-                                          tmp_path / "dump.pyrolysis.bonds", tmp_path / "c.png")
+                                          tmp_path / "dump.pyrolysis.bonds", tmp_path / "c.png",
+                                          profile=tmp_path / "profile.pyrolysis",
+                                          log=tmp_path / "log.lammps")
     thermo = curves.thermo_table([tmp_path / "log.lammps"])
     at = list(thermo["Step"]).index(step)
-    assert counts["segmentation"][1] == thermo["Nseg"][at]
+    assert counts["relief"][1] == thermo["Nseg"][at]    # the bands marked are the count
+    assert counts["segmentation"][1] == thermo["Nseg_rule"][at]
     assert counts["segmentation"][1] + counts["other"][1] == thermo["cracks"][at]
     assert counts["segmentation"][0] + counts["other"][0] == thermo["broken"][at] > 0
     # the top and bottom rows found from the beams are compute crack/cluster's groups

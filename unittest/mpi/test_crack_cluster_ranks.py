@@ -136,7 +136,7 @@ def reference(lat, data_path, matrix, interface, **kwargs):
     laws.update({BROKEN[t]: Contact(100.0, 0.6) for t in EPS})
     return ref.analyse(atoms, bonds, ply=lat.ply, sides=lat.sides, matrix=matrix,
                        interface=interface, broken_of=BROKEN, rest_length=rest,
-                       laws=laws, eps=EPS[MATRIX],
+                       laws=laws, eps=EPS[MATRIX], box=xbounds,
                        periodic=xbounds if lat.periodic else None, **kwargs)
 
 

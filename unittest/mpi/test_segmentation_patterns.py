@@ -181,7 +181,7 @@ def reference(workdir, lat):
     rest = {t: RCORE + (R0 - RCORE) * (1.0 - EPS) for t in BROKEN}
     return ref.analyse(atoms, bonds, ply=lat.ply, sides=lat.sides, matrix={MATRIX},
                        interface={INTERFACE, SIDE_INTERFACE}, broken_of=BROKEN, rest_length=rest,
-                       laws=laws, eps=EPS)
+                       laws=laws, eps=EPS, box=lat.box()[0])
 
 
 def close(a, b, tol=1e-9):
@@ -216,7 +216,7 @@ def test_hand_made_patterns_have_their_counts():
                   "undamaged: the ply away from its ends is held (|e| < 0.02) and carries the "
                   "undamaged load plus what the side bars' height adds (1 <= n < 1.07)")
         if name == "through":
-            bottom = min(row[1] for row in profile)
+            bottom = min(row[1] for row in profile if not math.isnan(row[1]))
             check(bottom < 0.05, f"through: the load falls to {bottom:.3g} of the undamaged at "
                   "the crack")
     assert not failures, "\n".join(failures)
@@ -240,7 +240,7 @@ def test_undamaged_ply_carries_the_undamaged_load():
     harness.run_lmp(deck, 1, workdir)
     profile = read_profile(workdir / "profile.txt")
     worst = max(abs(row[1] - 1.0) for row in profile)
-    check(worst < 1e-6 and all(abs(row[3]) < 1e-6 for row in profile),
+    check(worst < 1e-6 and all(abs(row[3]) < 1e-6 for row in profile) and len(profile) == NX,
           f"periodic, undamaged: n = 1 in every bin (worst {worst:.2g}) and e = 0")
     assert not failures, "\n".join(failures)
 
@@ -258,5 +258,8 @@ def test_same_bits_at_1_2_4_ranks():
         differ = [k for k in exact if got[0][ref.VECTOR.index(k)] != first[0][ref.VECTOR.index(k)]]
         check(not differ, f"{nprocs} ranks ({grid}): counts, load and relieved fraction have the "
               f"same bits ({', '.join(differ) or 'all equal'})")
-        check(got[1] == first[1], f"{nprocs} ranks ({grid}): the profile has the same bits")
+        same = len(got[1]) == len(first[1]) and all(
+            all(a == b or (math.isnan(a) and math.isnan(b)) for a, b in zip(g, w))
+            for g, w in zip(got[1], first[1]))
+        check(same, f"{nprocs} ranks ({grid}): the profile has the same bits")
     assert not failures, "\n".join(failures)

@@ -1,0 +1,322 @@
+"""Segmentation cracks counted by what they do, across the model's range: the measures of
+examples/segmentation/run.sh's samples (runs/m<m>-ny<ny>/seed-<n>), their ensemble means, the
+figures of docs/results.md and results.json.
+
+Per sample and dump step (ten per run):
+- relief: the deck's Nseg (compute crack/cluster, segmentation relief), recounted from the
+  profile file with the Python reference (must agree) and with each threshold (relaxed, share,
+  cut) at 0.25 and 0.75 for the band, and with bins of two lattice spacings from the dumps;
+- rule: the paper's cluster rule (Nseg_rule, span reach join rhombus);
+- dips: the dips of the ply's load profile whose load recovers on both sides to at least twice
+  their bottom (ply_load.relief_dips; the issue's load-profile cross-check);
+- cuts: `pyrocrack cuts`, crack bands holding at most 25 % of their springs (at four strains);
+- load: the ply's load fraction, and the strain where it falls below 10 % (saturation).
+Onsets (thermo every 100 steps): segmentation, the first crack counted by relief; delamination,
+the first ply thickness of broken springs along one interface (a count of interface springs, not
+yet a delamination beside a crack: docs/results.md). The MMD's initiation of both from
+`pyrocrack mmd` (the paper's laminate, equal plies, rows mapped to mm with s = 8.6 um).
+
+Usage: /usr/bin/python3 examples/segmentation/analyse.py [runs] [--figures docs/figures]
+"""
+import argparse
+import json
+import math
+import pathlib
+import sys
+
+import numpy as np
+
+TOP = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(TOP / "tools"))
+from pyrocrack import cuts, dump, mmd, ply_load, sample  # noqa: E402
+from pyrocrack.quasistatic import parse_bond_coeffs  # noqa: E402
+from pyrocrack.snapshot import columns  # noqa: E402
+
+MS = (2, 4, 10)
+NYS = (10, 20, 30, 40, 60)
+CUT_STEPS = (1142, 1713, 2855, 5710)    # dumps at eps/eps_c = 1.2, 1.9, 3.1, 6.2
+VARIANTS = [(k, v) for k in ("relaxed", "share", "cut") for v in (0.25, 0.75)]
+SATURATION_LOAD = 0.1
+SPACING_MM = 8.6e-3
+ROW = math.sqrt(3.0) / 2.0
+
+
+def counts_from_profile(rows, **thresholds):
+    e, n = np.nan_to_num(rows[:, 3]), np.nan_to_num(rows[:, 1])
+    width = rows[1, 0] - rows[0, 0]
+    settings = {"relaxed": 0.5, "share": 0.5, "cut": 0.5, **thresholds}
+    _, _, counted = ply_load.relief_cracks(e, width, settings["relaxed"], settings["share"],
+                                           load=n, cut=settings["cut"])
+    return int(np.sum(counted))
+
+
+def wide_bin_count(seed, step, eps, laws, width=2.0):
+    """The count by relief with bins `width` lattice spacings wide, from the dumps."""
+    atoms = dump.snapshot_at(seed / "dump.pyrolysis.atoms", step)
+    bonds = dump.snapshot_at(seed / "dump.pyrolysis.bonds", step)
+    a = columns("atoms", atoms, ["id", "x", "y"])
+    b = columns("bonds", bonds, ["batom1", "batom2", "btype"])
+    ids = a["id"].astype(int)
+    positions = np.full((ids.max() + 1, 2), np.nan)
+    positions[ids] = np.column_stack([a["x"], a["y"]])
+    pairs = np.column_stack([b["batom1"], b["batom2"]]).astype(int)
+    types = b["btype"].astype(int)
+    lo, hi = [float(v) for v in atoms_box(seed / "dump.pyrolysis.atoms")]
+    count = max(1, math.floor((hi - lo) / width + 0.5))
+    edges = lo + (hi - lo) / count * np.arange(count + 1)
+    carried, undamaged = ply_load.profile(positions, pairs, types, laws, eps, [1], [2], edges)
+    e = ply_load.strain_profile(positions, pairs, types, laws, eps, [1], [2], edges)
+    n = np.divide(carried, undamaged, out=np.ones_like(carried), where=undamaged > 0)
+    _, _, counted = ply_load.relief_cracks(np.nan_to_num(e), edges[1] - edges[0],
+                                           load=np.nan_to_num(n))
+    return int(np.sum(counted))
+
+
+def atoms_box(path):
+    with open(path) as handle:
+        for line in handle:
+            if line.startswith("ITEM: BOX BOUNDS"):
+                return next(handle).split()[:2]
+    raise ValueError(f"{path}: no BOX BOUNDS")
+
+
+def first_strain(strain, values, threshold):
+    hit = np.flatnonzero(np.asarray(values) >= threshold)
+    return float(strain[hit[0]]) if len(hit) else math.nan
+
+
+def sample_measures(seed, nx, ny, with_cuts=True):
+    record = sample.read_record(seed)
+    profile = ply_load.read_profile(seed / "profile.pyrolysis")
+    laws = parse_bond_coeffs(seed / "pyrolysis.final.data")
+    t, length = (ny - 1) * ROW, nx - 1.0
+    per = t / length
+    steps = list(record["Step"])
+    row = {s: i for i, s in enumerate(steps)}
+    out = {k: [] for k in ("step", "strain", "relief", "rule", "dips", "load", "relieved",
+                           "wide", "low", "high", "cuts")}
+    for step, rows in profile.items():
+        if step == 0 or step not in row:
+            continue
+        i = row[step]
+        recount = counts_from_profile(rows)
+        if recount != record["Nseg"][i]:
+            raise SystemExit(f"{seed}: step {step}: the reference counts {recount}, the compute "
+                             f"{record['Nseg'][i]:g}")
+        variants = [counts_from_profile(rows, **{k: v}) for k, v in VARIANTS]
+        out["step"].append(step)
+        out["strain"].append(record["eps/eps_c"][i])
+        out["relief"].append(record["Nseg_t/l"][i])
+        out["rule"].append(record["Nseg_rule_t/l"][i])
+        out["load"].append(record["load"][i])
+        out["relieved"].append(record["relieved"][i])
+        out["low"].append(min(variants) * per)
+        out["high"].append(max(variants) * per)
+        out["dips"].append(int(np.sum(ply_load.relief_dips(np.nan_to_num(rows[:, 1]))[2])) * per)
+        out["wide"].append(wide_bin_count(seed, step, record["eps"][i], laws) * per)
+        cut = math.nan
+        if with_cuts and step in CUT_STEPS:
+            _, xs, holding, _, _ = cuts.analyse(seed / "dump.pyrolysis.atoms",
+                                                seed / "dump.pyrolysis.bonds", step,
+                                                pitch=max(1.0, round(0.1 * t)))
+            cut = len(cuts.crack_bands(xs, holding, 0.25)) * per
+        out["cuts"].append(cut)
+    strain = np.asarray(record["eps/eps_c"])
+    load = np.asarray(record["load"])
+    below = np.flatnonzero(load <= SATURATION_LOAD)
+    saturation = float(strain[below[0]]) if len(below) else math.nan
+    at_saturation = (float(np.interp(saturation, strain, record["Nseg_t/l"]))
+                     if len(below) else math.nan)
+    delaminated = np.maximum(record["delam_top"], record["delam_bottom"]) / 2.0
+    out["saturation_strain"] = saturation
+    out["at_saturation"] = at_saturation
+    out["onset_segmentation"] = first_strain(strain, record["Nseg"], 1)
+    out["onset_delamination"] = first_strain(strain, delaminated, t)
+    out["final"] = {k: record[k][-1] for k in ("Nseg_t/l", "Nseg_rule_t/l", "load", "spacing",
+                                                "porosity", "closed", "open")}
+    return out
+
+
+def mean_and_error(values):
+    values = np.asarray(values, dtype=float)
+    good = ~np.isnan(values)
+    if not good.any():
+        return math.nan, math.nan
+    mean = float(values[good].mean())
+    error = float(values[good].std(ddof=1) / math.sqrt(good.sum())) if good.sum() > 1 else 0.0
+    return mean, error
+
+
+def ensemble(folder, nx, ny, with_cuts=True):
+    samples = [sample_measures(seed, nx, ny, with_cuts)
+               for seed in sorted(folder.glob("seed-*")) if (seed / "profile.pyrolysis").is_file()]
+    if not samples:
+        return None
+    size = min(len(s["step"]) for s in samples)
+    result = {"seeds": len(samples), "strain": samples[0]["strain"][:size]}
+    for key in ("relief", "rule", "dips", "load", "relieved", "wide", "low", "high", "cuts"):
+        stats = [mean_and_error([s[key][k] for s in samples]) for k in range(size)]
+        result[key] = [m for m, _ in stats]
+        result[key + "_error"] = [e for _, e in stats]
+    for key in ("saturation_strain", "at_saturation", "onset_segmentation", "onset_delamination"):
+        result[key] = mean_and_error([s[key] for s in samples])
+    result["final"] = {k: mean_and_error([s["final"][k] for s in samples])
+                       for k in samples[0]["final"]}
+    return result
+
+
+def rows_to_mm(ny):
+    return (np.asarray(ny, float) - 1) * ROW * SPACING_MM
+
+
+def mmd_onsets(nys, eps_max=6.2, steps=1500):
+    """MMD initiation of segmentation and delamination (misfit / eps_c) per ply thickness."""
+    params = mmd.load_parameters()
+    eps_c = mmd.critical_strain(params)
+    temperature, misfit = mmd.strain_history(eps_c, eps_max, steps, mmd.DEFAULT_TEMPERATURE_K)
+    out = []
+    for t in rows_to_mm(nys):
+        curve = mmd.damage_curve(params, float(t), mmd.OuterPlies(lam=1.0), temperature, misfit)
+        at = lambda k: float(misfit[k] / eps_c) if k is not None else math.nan  # noqa: E731
+        out.append((float(t), at(curve.first_crack), at(curve.first_delamination)))
+    return out
+
+
+def plot_measures(results, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    figure, grid = plt.subplots(len(MS), len(NYS), figsize=(20, 10.5), sharex=True, sharey=True)
+    for r, m in enumerate(MS):
+        for c, ny in enumerate(NYS):
+            axes = grid[r, c]
+            res = results.get(f"m{m}-ny{ny}")
+            axes.set_title(f"m = {m}, ny = {ny}" + (f" ({res['seeds']} seeds)" if res else
+                                                    " (not run)"), fontsize=9)
+            axes.grid(alpha=0.3)
+            if not res:
+                continue
+            x = np.asarray(res["strain"])
+            relief, error = np.asarray(res["relief"]), np.asarray(res["relief_error"])
+            axes.fill_between(x, res["low"], res["high"], color="tab:red", alpha=0.15, lw=0)
+            axes.errorbar(x, relief, yerr=error, color="tab:red", lw=2, capsize=2,
+                          label="relief (the count), ± s.e.; band: each threshold 0.25-0.75")
+            axes.plot(x, res["wide"], color="tab:red", ls=":", lw=1.2,
+                      label="relief with bins of 2 lattice spacings")
+            axes.plot(x, res["dips"], color="tab:green", ls="--", lw=1.2,
+                      label="dips of the ply's load (recovers to 2x its bottom)")
+            cutx = [xi for xi, v in zip(x, res["cuts"]) if not math.isnan(v)]
+            cuty = [v for v in res["cuts"] if not math.isnan(v)]
+            cute = [e for v, e in zip(res["cuts"], res["cuts_error"]) if not math.isnan(v)]
+            axes.errorbar(cutx, cuty, yerr=cute, fmt="D", color="tab:blue", ms=4, capsize=2,
+                          label="pyrocrack cuts: bands holding ≤ 25 % of their springs")
+            axes.plot(x, res["rule"], color="0.45", lw=1.2,
+                      label="the paper's cluster rule (span reach join rhombus)")
+            axes.axhline(0.68, color="k", ls="--", lw=0.8)
+            if r == len(MS) - 1:
+                axes.set_xlabel("ε^m / ε_c")
+            if c == 0:
+                axes.set_ylabel("N_seg · t / l")
+    grid[0, 0].set_ylim(0, 1.6)
+    handles, labels = grid[1, 1].get_legend_handles_labels()
+    figure.legend(handles + [plt.Line2D([], [], color="k", ls="--", lw=0.8)],
+                  labels + ["experiment: 0.68 (a lower bound)"], loc="lower center", ncol=3,
+                  fontsize=9)
+    figure.suptitle("Segmentation crack density by relief against the rule-free cross-checks, "
+                    "800 fibres per row (means over the seeds)", fontsize=12)
+    figure.tight_layout(rect=(0, 0.07, 1, 0.97))
+    figure.savefig(path, dpi=90)
+    plt.close(figure)
+
+
+def plot_load(results, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    figure, panels = plt.subplots(1, len(MS), figsize=(16, 4.6), sharey=True)
+    for axes, m in zip(panels, MS):
+        for ny in NYS:
+            res = results.get(f"m{m}-ny{ny}")
+            if not res:
+                continue
+            line, = axes.semilogy(res["strain"], res["load"], "o-", ms=3, label=f"ny = {ny}")
+            s, e = res["saturation_strain"]
+            if not math.isnan(s):
+                axes.errorbar([s], [SATURATION_LOAD], xerr=[e], fmt="v", color=line.get_color(),
+                              ms=7, capsize=3)
+        axes.axhline(SATURATION_LOAD, color="k", ls=":", lw=0.8)
+        axes.set_title(f"m = {m}: the ply's load (▼ saturation: load ≤ 10 %, ± s.e.)",
+                       fontsize=10)
+        axes.set_xlabel("ε^m / ε_c")
+        axes.grid(alpha=0.3, which="both")
+        axes.legend(fontsize=8)
+    panels[0].set_ylabel("load fraction: ΣN / ΣN0 (undamaged ply, same strain)")
+    figure.tight_layout()
+    figure.savefig(path, dpi=90)
+    plt.close(figure)
+
+
+def plot_onsets(results, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    figure, axes = plt.subplots(figsize=(8, 5))
+    for m, marker in zip(MS, "os^"):
+        nys = [ny for ny in NYS if results.get(f"m{m}-ny{ny}")]
+        seg = [results[f"m{m}-ny{ny}"]["onset_segmentation"] for ny in nys]
+        delam = [results[f"m{m}-ny{ny}"]["onset_delamination"] for ny in nys]
+        axes.errorbar(rows_to_mm(nys), [s for s, _ in seg], yerr=[e for _, e in seg],
+                      fmt=marker + "-", color="tab:red", capsize=3, alpha=0.5 + 0.2 * MS.index(m),
+                      label=f"simulation m = {m}: first segmentation crack (relief)")
+        axes.errorbar(rows_to_mm(nys), [s for s, _ in delam], yerr=[e for _, e in delam],
+                      fmt=marker + "--", color="tab:green", capsize=3,
+                      alpha=0.5 + 0.2 * MS.index(m),
+                      label=f"simulation m = {m}: one ply thickness of broken interface springs")
+    onsets = mmd_onsets(NYS)
+    axes.plot([t for t, _, _ in onsets], [c for _, c, _ in onsets], "k-", lw=2,
+              label="MMD: initiation of segmentation (misfit / ε_c)")
+    axes.plot([t for t, _, _ in onsets], [d for _, _, d in onsets], "k--", lw=2,
+              label="MMD: initiation of delamination")
+    axes.set_xlabel("90° ply thickness (mm; rows × √3/2 × 8.6 µm)")
+    axes.set_ylabel("initiation strain: ε^m / ε_c (simulation), misfit / ε_c (MMD)")
+    axes.set_title("The paper's Fig. 3dplot (b): initiation against ply thickness", fontsize=10)
+    axes.grid(alpha=0.3)
+    axes.legend(fontsize=7)
+    figure.tight_layout()
+    figure.savefig(path, dpi=100)
+    plt.close(figure)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("runs", nargs="?", default=str(pathlib.Path(__file__).parent / "runs"))
+    parser.add_argument("--figures", default=str(TOP / "docs" / "figures"))
+    parser.add_argument("--nx", type=int, default=800)
+    parser.add_argument("--no-cuts", action="store_true", help="skip pyrocrack cuts (slow)")
+    args = parser.parse_args()
+    runs = pathlib.Path(args.runs)
+    results = {}
+    for m in MS:
+        for ny in NYS:
+            folder = runs / f"m{m}-ny{ny}"
+            if folder.is_dir():
+                res = ensemble(folder, args.nx, ny, with_cuts=not args.no_cuts)
+                if res:
+                    results[f"m{m}-ny{ny}"] = res
+                    s, e = res["saturation_strain"]
+                    f = res["final"]
+                    print(f"m {m:2d} ny {ny:2d} ({res['seeds']} seeds): relief at the end "
+                          f"{f['Nseg_t/l'][0]:.3f} ± {f['Nseg_t/l'][1]:.3f}, rule "
+                          f"{f['Nseg_rule_t/l'][0]:.3f}, saturation (load ≤ 10 %) at "
+                          f"{s:.2f} ± {e:.2f} with {res['at_saturation'][0]:.3f}; onsets "
+                          f"segmentation {res['onset_segmentation'][0]:.2f}, delamination "
+                          f"{res['onset_delamination'][0]:.2f}", flush=True)
+    (pathlib.Path(__file__).parent / "results.json").write_text(json.dumps(results, indent=1))
+    figures = pathlib.Path(args.figures)
+    plot_measures(results, figures / "segmentation-measures.png")
+    plot_load(results, figures / "segmentation-load.png")
+    plot_onsets(results, figures / "segmentation-onset.png")
+
+
+if __name__ == "__main__":
+    main()
