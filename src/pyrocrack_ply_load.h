@@ -233,7 +233,8 @@ inline std::vector<Stretch> stretches_between(const std::vector<double> &e,
 //   nothing at the cracks and between them alike;
 // - the load through it is at most `cut` of what the ply carries on either side of it (1/2: it
 //   takes out more than it lets through), the sign of a crack whose bridges still hold while
-//   the ply beside it carries its load.
+//   the ply beside it carries its load (tension on both sides: a ply whose load is gone, or
+//   pushed by contacts, has none left to cut).
 // An opening at an end of the ply (an empty stretch beside it) is the ply's end coming loose,
 // not a crack in it.
 inline bool relieves(const Opening &opening, const Stretch &before, const Stretch &after,
@@ -243,7 +244,8 @@ inline bool relieves(const Opening &opening, const Stretch &before, const Stretc
   if (opening.opening < thresholds.share * 0.5 * (before.contraction + after.contraction))
     return false;
   const bool relaxed = before.least <= -thresholds.relaxed && after.least <= -thresholds.relaxed;
-  const bool cut = opening.load <= thresholds.cut * std::min(before.load, after.load);
+  const double beside = std::min(before.load, after.load);
+  const bool cut = beside > 0.0 && opening.load <= thresholds.cut * beside;
   return relaxed || cut;
 }
 

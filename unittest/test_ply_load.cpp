@@ -180,6 +180,10 @@ TEST(PlyLoadRelief, ACrackThatCutsTheLoadOfALoadedPlyCounts)
   EXPECT_EQ(count(e, n).size(), 1u);
   n[20] = 0.6;
   EXPECT_TRUE(count(e, n).empty());
+  // flanks in compression (contacts push, the load is gone): nothing left to cut
+  for (auto &v : n) v = -0.01;
+  n[20] = -0.05;
+  EXPECT_TRUE(count(e, n).empty());
 }
 
 TEST(PlyLoadRelief, PeriodicLineCountsTheCrackAcrossItsEnds)

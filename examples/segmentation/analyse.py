@@ -21,6 +21,7 @@ Usage: /usr/bin/python3 examples/segmentation/analyse.py [runs] [--figures docs/
 import argparse
 import json
 import math
+import multiprocessing
 import pathlib
 import sys
 
@@ -91,29 +92,34 @@ def sample_measures(seed, nx, ny, with_cuts=True):
     laws = parse_bond_coeffs(seed / "pyrolysis.final.data")
     t, length = (ny - 1) * ROW, nx - 1.0
     per = t / length
-    steps = list(record["Step"])
-    row = {s: i for i, s in enumerate(steps)}
+    steps = np.asarray(record["Step"], dtype=float)
+
+    def at(column, step):
+        """A thermo column at a dump step (thermo every 100 steps, dumps every 571)."""
+        return float(np.interp(step, steps, record[column]))
+
     out = {k: [] for k in ("step", "strain", "relief", "rule", "dips", "load", "relieved",
                            "wide", "low", "high", "cuts")}
     for step, rows in profile.items():
-        if step == 0 or step not in row:
+        if step == 0 or step > steps[-1]:
             continue
-        i = row[step]
+        flagged = np.concatenate([[0], rows[:, 4] > 0, [0]]).astype(int)
+        counted = int(np.sum(np.diff(flagged) == 1))
         recount = counts_from_profile(rows)
-        if recount != record["Nseg"][i]:
-            raise SystemExit(f"{seed}: step {step}: the reference counts {recount}, the compute "
-                             f"{record['Nseg'][i]:g}")
+        if recount != counted:
+            raise SystemExit(f"{seed}: step {step}: the reference counts {recount} cracks in the "
+                             f"compute's profile, the compute {counted}")
         variants = [counts_from_profile(rows, **{k: v}) for k, v in VARIANTS]
         out["step"].append(step)
-        out["strain"].append(record["eps/eps_c"][i])
-        out["relief"].append(record["Nseg_t/l"][i])
-        out["rule"].append(record["Nseg_rule_t/l"][i])
-        out["load"].append(record["load"][i])
-        out["relieved"].append(record["relieved"][i])
+        out["strain"].append(at("eps/eps_c", step))
+        out["relief"].append(counted * per)
+        out["rule"].append(at("Nseg_rule_t/l", step))
+        out["load"].append(at("load", step))
+        out["relieved"].append(at("relieved", step))
         out["low"].append(min(variants) * per)
         out["high"].append(max(variants) * per)
         out["dips"].append(int(np.sum(ply_load.relief_dips(np.nan_to_num(rows[:, 1]))[2])) * per)
-        out["wide"].append(wide_bin_count(seed, step, record["eps"][i], laws) * per)
+        out["wide"].append(wide_bin_count(seed, step, at("eps", step), laws) * per)
         cut = math.nan
         if with_cuts and step in CUT_STEPS:
             _, xs, holding, _, _ = cuts.analyse(seed / "dump.pyrolysis.atoms",
@@ -293,24 +299,27 @@ def main():
     parser.add_argument("--figures", default=str(TOP / "docs" / "figures"))
     parser.add_argument("--nx", type=int, default=800)
     parser.add_argument("--no-cuts", action="store_true", help="skip pyrocrack cuts (slow)")
+    parser.add_argument("--jobs", type=int, default=2, help="ensembles analysed at once")
     args = parser.parse_args()
     runs = pathlib.Path(args.runs)
+    jobs = [(runs / f"m{m}-ny{ny}", args.nx, ny, not args.no_cuts)
+            for m in MS for ny in NYS if (runs / f"m{m}-ny{ny}").is_dir()]
+    with multiprocessing.Pool(args.jobs) as pool:
+        done = pool.starmap(ensemble, jobs)
     results = {}
-    for m in MS:
-        for ny in NYS:
-            folder = runs / f"m{m}-ny{ny}"
-            if folder.is_dir():
-                res = ensemble(folder, args.nx, ny, with_cuts=not args.no_cuts)
-                if res:
-                    results[f"m{m}-ny{ny}"] = res
-                    s, e = res["saturation_strain"]
-                    f = res["final"]
-                    print(f"m {m:2d} ny {ny:2d} ({res['seeds']} seeds): relief at the end "
-                          f"{f['Nseg_t/l'][0]:.3f} ± {f['Nseg_t/l'][1]:.3f}, rule "
-                          f"{f['Nseg_rule_t/l'][0]:.3f}, saturation (load ≤ 10 %) at "
-                          f"{s:.2f} ± {e:.2f} with {res['at_saturation'][0]:.3f}; onsets "
-                          f"segmentation {res['onset_segmentation'][0]:.2f}, delamination "
-                          f"{res['onset_delamination'][0]:.2f}", flush=True)
+    for (folder, _, ny, _), res in zip(jobs, done):
+        m = int(folder.name.split("-")[0][1:])
+        if not res:
+            continue
+        results[f"m{m}-ny{ny}"] = res
+        s, e = res["saturation_strain"]
+        f = res["final"]
+        print(f"m {m:2d} ny {ny:2d} ({res['seeds']} seeds): relief at the end "
+              f"{f['Nseg_t/l'][0]:.3f} ± {f['Nseg_t/l'][1]:.3f}, rule "
+              f"{f['Nseg_rule_t/l'][0]:.3f}, saturation (load ≤ 10 %) at "
+              f"{s:.2f} ± {e:.2f} with {res['at_saturation'][0]:.3f}; onsets "
+              f"segmentation {res['onset_segmentation'][0]:.2f}, delamination "
+              f"{res['onset_delamination'][0]:.2f}", flush=True)
     (pathlib.Path(__file__).parent / "results.json").write_text(json.dumps(results, indent=1))
     figures = pathlib.Path(args.figures)
     plot_measures(results, figures / "segmentation-measures.png")

@@ -157,7 +157,8 @@ def relief_cracks(e, width, relaxed=0.5, share=0.5, periodic=False, load=None, c
     beside = present[:-1] & present[1:]
     takes_share = opening >= share * 0.5 * (contraction[:-1] + contraction[1:])
     relieved = (least[:-1] <= -relaxed) & (least[1:] <= -relaxed)
-    cut_through = (through <= cut * np.minimum(most[:-1], most[1:])) if load is not None else False
+    flank = np.minimum(most[:-1], most[1:])
+    cut_through = (flank > 0) & (through <= cut * flank) if load is not None else False
     counted = beside & takes_share & (relieved | cut_through)
     ranges = [((a + shift) % len(e), (b - 1 + shift) % len(e)) for a, b in zip(starts, ends)]
     return ranges, opening, counted
