@@ -648,6 +648,7 @@ void ComputeCrackCluster::analyse()
   double sums[NSUMS] = {0.0};
   double maxes[NMAXES] = {0.0, -NO_CRACK, -NO_CRACK};
   work.profile.reset(PROFILE_SUMS * bins.count, PROFILE_QUANTUM);
+  work.force_scale = bond->force_scale();
   measure_owned_springs(lattice, work.edge_type, work.ymid, sums);
   reduce_profile();
 
@@ -831,7 +832,7 @@ void ComputeCrackCluster::deposit_profile(int i, int j, int type)
   const double r0 = bond->lattice_spacing(spring), l0 = bond->rest_length(spring);
   const double xa = xall[from][0] + std::min(0.0, delta[0]);
   const double xb = xall[from][0] + std::max(0.0, delta[0]);
-  const double scale = bond->force_scale();
+  const double scale = work.force_scale;
   auto &sums = work.profile;
   bool fits = true;
   const auto add = [&](int b, int what, double value) {
@@ -1014,7 +1015,7 @@ void ComputeCrackCluster::fill_global_vector(const double *total, const double *
 
 void ComputeCrackCluster::fill_profile_rows()
 {
-  const double scale = bond->force_scale();
+  const double scale = work.force_scale;
   for (int b = 0; b < bins.count; ++b) {
     double *row = profile_rows[b];
     row[A_X] = bins.centre(b);

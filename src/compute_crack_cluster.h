@@ -124,6 +124,7 @@ class ComputeCrackCluster : public Compute {
     std::vector<std::int64_t> profile_total;
     std::vector<double> load, strain;    // per bin: N / N0, strain / free shrinkage
     std::vector<pyrocrack::load::Opening> relief;
+    double force_scale = 1.0;    // the bond style's, the unit of the load sums
     double memory_usage() const;
   } work;
   double **profile_rows;

@@ -9,7 +9,8 @@ Per sample and dump step (ten per run):
 - rule: the paper's cluster rule (Nseg_rule, span reach join rhombus);
 - dips: the dips of the ply's load profile whose load recovers on both sides to at least twice
   their bottom (ply_load.relief_dips; the issue's load-profile cross-check);
-- cuts: `pyrocrack cuts`, crack bands holding at most 25 % of their springs (at four strains);
+- cuts: `pyrocrack cuts`, crack bands holding at most 25 % of their springs (at four strains;
+  the band half-width 0.35 t and the pitch 0.1 t);
 - load: the ply's load fraction, and the strain where it falls below 10 % (saturation).
 Onsets (thermo every 100 steps): segmentation, the first crack counted by relief; delamination,
 the first ply thickness of broken springs along one interface (a count of interface springs, not
@@ -35,7 +36,7 @@ from pyrocrack.snapshot import columns  # noqa: E402
 
 MS = (2, 4, 10)
 NYS = (10, 20, 30, 40, 60)
-CUT_STEPS = (1142, 1713, 2855, 5710)    # dumps at eps/eps_c = 1.2, 1.9, 3.1, 6.2
+CUT_DUMPS = (2, 3, 5, 10)    # of the ten dumps of a run: eps/eps_c = 1.2, 1.9, 3.1, 6.2
 VARIANTS = [(k, v) for k in ("relaxed", "share", "cut") for v in (0.25, 0.75)]
 SATURATION_LOAD = 0.1
 SPACING_MM = 8.6e-3
@@ -100,6 +101,8 @@ def sample_measures(seed, nx, ny, with_cuts=True):
 
     out = {k: [] for k in ("step", "strain", "relief", "rule", "dips", "load", "relieved",
                            "wide", "low", "high", "cuts")}
+    every = list(profile)[1] if len(profile) > 1 else 1
+    cut_steps = {k * every for k in CUT_DUMPS}
     for step, rows in profile.items():
         if step == 0 or step > steps[-1]:
             continue
@@ -121,7 +124,7 @@ def sample_measures(seed, nx, ny, with_cuts=True):
         out["dips"].append(int(np.sum(ply_load.relief_dips(np.nan_to_num(rows[:, 1]))[2])) * per)
         out["wide"].append(wide_bin_count(seed, step, at("eps", step), laws) * per)
         cut = math.nan
-        if with_cuts and step in CUT_STEPS:
+        if with_cuts and step in cut_steps:
             _, xs, holding, _, _ = cuts.analyse(seed / "dump.pyrolysis.atoms",
                                                 seed / "dump.pyrolysis.bonds", step,
                                                 pitch=max(1.0, round(0.1 * t)))
@@ -154,8 +157,9 @@ def mean_and_error(values):
 
 
 def ensemble(folder, nx, ny, with_cuts=True):
+    # finished samples only (a failed or interrupted one has no final data file)
     samples = [sample_measures(seed, nx, ny, with_cuts)
-               for seed in sorted(folder.glob("seed-*")) if (seed / "profile.pyrolysis").is_file()]
+               for seed in sorted(folder.glob("seed-*")) if (seed / "pyrolysis.final.data").is_file()]
     if not samples:
         return None
     size = min(len(s["step"]) for s in samples)

@@ -157,11 +157,13 @@ def relief_bands(profile_path, step):
 
 
 def strain_at(log, step):
-    """eps/eps_c of the thermo row at `step` of a deck's log, None if it has no such row."""
+    """eps/eps_c at `step` from a deck's log (between two thermo rows, in proportion: the deck
+    loads linearly), None if its thermo has no eps/eps_c around that step."""
     from . import logfile
     for run in logfile.read_thermo(log):
-        if "eps/eps_c" in run and step in run["Step"]:
-            return run["eps/eps_c"][run["Step"].index(step)]
+        steps = run["Step"]
+        if "eps/eps_c" in run and steps[0] <= step <= steps[-1]:
+            return float(np.interp(step, steps, run["eps/eps_c"]))
     return None
 
 
