@@ -10,6 +10,7 @@ import random
 import harness
 from crack_lattice import BROKEN, INTERFACE, MATRIX, SIDE_INTERFACE, Lattice
 from pyrocrack import crack_reference as ref
+from pyrocrack import ply_load
 from pyrocrack.quasistatic import Contact, Spring
 
 EPS = {MATRIX: 0.08, INTERFACE: 0.05, SIDE_INTERFACE: 0.0}
@@ -33,7 +34,8 @@ comm_modify cutoff 3.0
 compute cc ply crack/cluster {options}
 thermo_style custom step c_cc[*]
 thermo_modify format float %.17g
-dump dl all local 1 local.dump c_cc[*]
+# c_cc[*] in a dump local would expand to the global array's 5 columns (LAMMPS prefers it)
+dump dl all local 1 local.dump c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] c_cc[6] c_cc[7] c_cc[8]
 dump_modify dl format float %.17g
 dump da all custom 1 atoms.dump id c_cc
 dump_modify da format float %.17g
@@ -119,14 +121,8 @@ def run_case(name, lat, nprocs, grid, options, newton_bond="on"):
 
 
 def read_profile(path):
-    """Rows of the last output of fix ave/time mode vector (without the row index)."""
-    rows = [line.split() for line in path.read_text().splitlines() if not line.startswith("#")]
-    blocks, k = [], 0
-    while k < len(rows):
-        n = int(rows[k][1])
-        blocks.append([[float(v) for v in row[1:]] for row in rows[k + 1:k + 1 + n]])
-        k += 1 + n
-    return blocks[-1]
+    """Rows of the last block of the compute's profile (fix ave/time mode vector)."""
+    return list(ply_load.read_profile(path).values())[-1].tolist()
 
 
 def reference(lat, data_path, matrix, interface, **kwargs):

@@ -11,6 +11,7 @@ import random
 import harness
 from crack_lattice import BROKEN, INTERFACE, MATRIX, SIDE_INTERFACE, Lattice
 from pyrocrack import crack_reference as ref
+from pyrocrack import ply_load
 from pyrocrack.quasistatic import Contact, Spring
 
 NX, NY = 120, 20
@@ -160,13 +161,8 @@ def run(workdir, lat, nprocs=1, grid="* * 1", data=None):
 
 
 def read_profile(path):
-    rows = [line.split() for line in path.read_text().splitlines() if not line.startswith("#")]
-    blocks, k = [], 0
-    while k < len(rows):
-        n = int(rows[k][1])
-        blocks.append([[float(v) for v in row[1:]] for row in rows[k + 1:k + 1 + n]])
-        k += 1 + n
-    return blocks[-1]
+    """Rows of the last block of the compute's profile (fix ave/time mode vector)."""
+    return list(ply_load.read_profile(path).values())[-1].tolist()
 
 
 def reference(workdir, lat):
