@@ -117,11 +117,14 @@ def cmd_cuts(args):
     print(f"step {step}: {len(bands)} crack bands where at most {args.fraction:g} of the springs "
           f"hold (ply thickness t = {thickness:.4g}, length l = {length:.4g}, "
           f"N t/l = {len(bands) * thickness / length:.4g})")
+    if bands:
+        print("band_start band_end")
     for start, end in bands:
         print(f"{start:.6g} {end:.6g}")
     if args.csv:
-        np.savetxt(args.csv, np.column_stack([xs, profile]), header="x holding_fraction",
-                   comments="", fmt="%.8g")
+        # comma-separated with a header line, as curves --csv
+        np.savetxt(args.csv, np.column_stack([xs, profile]), header="x,holding_fraction",
+                   comments="", fmt="%.8g", delimiter=",")
     return 0
 
 

@@ -15,7 +15,7 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import maximum_flow
 
-from . import dump
+from . import InputError, dump
 from .snapshot import MATRIX, MATRIX_BROKEN, boundary_rows, columns
 
 
@@ -83,7 +83,11 @@ def analyse(atom_dump, bond_dump, step=None, half_width=None, pitch=None):
     px, py = positions[ply, 0], positions[ply, 1]
     thickness = py.max() - py.min()
     half_width = 0.35 * thickness if half_width is None else half_width
-    pitch = pitch or 1.0
+    pitch = 1.0 if pitch is None else pitch
+    if not pitch > 0:
+        raise InputError(f"the pitch must be above 0, not {pitch:g}")
+    if not half_width > 0:
+        raise InputError(f"the half width must be above 0, not {half_width:g}")
     # from half a pitch inside the ends, so that each cut has fibres on both sides
     xs = np.arange(px.min() + half_width + 0.5 * pitch, px.max() - half_width, pitch)
     profile, _ = holding_profile(positions, pairs, bond["btype"], xs, half_width)

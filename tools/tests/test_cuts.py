@@ -66,9 +66,16 @@ def test_command_counts_the_band_of_a_cut_lattice(tmp_path, capsys):
                      "--csv", str(tmp_path / "profile.csv")]) == 0
     out = capsys.readouterr().out.splitlines()
     assert out[0].startswith("step 5: 1 crack bands")
-    start, end = map(float, out[1].split())
+    assert out[1] == "band_start band_end"
+    start, end = map(float, out[2].split())
     assert start <= 14.75 <= end
-    profile = np.loadtxt(tmp_path / "profile.csv", skiprows=1)
+    assert (tmp_path / "profile.csv").read_text().splitlines()[0] == "x,holding_fraction"
+    profile = np.loadtxt(tmp_path / "profile.csv", skiprows=1, delimiter=",")
     assert profile[:, 1].min() == 0.0 and profile[:, 1].max() == 1.0
     assert cli.main(["cuts", str(tmp_path / "atoms"), str(tmp_path / "bonds"),
                      "--fraction", "0"]) == 1
+    # a pitch or half width of zero or below is an error, not 0 bands or a pitch of 1
+    for option, value in (("--pitch", "-1"), ("--pitch", "0"), ("--half-width", "0")):
+        assert cli.main(["cuts", str(tmp_path / "atoms"), str(tmp_path / "bonds"), option,
+                         value]) == 1
+        assert "must be above 0" in capsys.readouterr().err
