@@ -62,6 +62,21 @@ def test_partition_mode_gives_the_ensemble_runner_samples(build, examples):
     assert list(other_seed["broken"]) != list(by_runner["broken"])
 
 
+def test_partition_mode_takes_an_absolute_deck_path(build, examples, tmp_path):
+    """-var deck /abs/in.pyrolysis from another folder (it became ${PWD}//abs/... and failed)."""
+    lmp = str(build / "bin" / "lmp")
+    deck = examples / "pyrolysis"
+    command = ["mpirun", "-np", "2", "--oversubscribe", lmp, "-partition", "2x1",
+               "-in", str(deck / "in.partition"), "-var", "seeds", "3 4", "-var", "runs", "abs",
+               "-var", "deck", str((deck / "in.pyrolysis").resolve()), "-var", "nx", "20",
+               "-var", "ny", "6", "-var", "steps", "200", "-var", "out", "100"]
+    subprocess.run(command, cwd=tmp_path, env=ensemble.mpi_env(), check=True,
+                   stdout=subprocess.DEVNULL)
+    for seed in (3, 4):
+        table = curves.thermo_table([tmp_path / "abs" / f"seed-{seed}" / "log.lammps"])
+        assert list(table["Step"]) == [0, 100, 200]
+
+
 def test_flagship_deck_takes_any_number_of_steps(build, tmp_path):
     """333 steps: dumps every 33 and restarts every 83 steps (the deck failed with "Expected
     integer parameter" unless steps was a multiple of 20)."""
