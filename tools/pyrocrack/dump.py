@@ -67,7 +67,12 @@ def read_dump(path):
 
 def snapshot_at(path, step=None):
     """The snapshot at `step` (default: the last one); InputError if the dump lacks it."""
-    chosen = [s for s in split(path) if step is None or s[0] == step]
+    snapshots = split(path)
+    chosen = [s for s in snapshots if step is None or s[0] == step]
     if not chosen:
-        raise InputError(f"{path}: no snapshot" + ("" if step is None else f" at step {step}"))
+        steps = [s[0] for s in snapshots]
+        have = (f" (it has {len(steps)}: " + ", ".join(map(str, steps[:12])) +
+                (", ..." if len(steps) > 12 else "") + ")") if steps else ""
+        raise InputError(f"{path}: no snapshot" + ("" if step is None else f" at step {step}") +
+                         have)
     return parse(path, chosen[-1])

@@ -132,7 +132,9 @@ def test_cli_strips_and_step_missing_from_one_dump(dumps, tmp_path, capsys):
                "ENTRIES")
     assert cli.main(command) == 1
     error = capsys.readouterr().err
-    assert error == f"pyrocrack snapshot: {paths['cracks']}: no snapshot at step 100\n"
+    # the steps the dump has are named, so that the user can pick one
+    assert error == (f"pyrocrack snapshot: {paths['cracks']}: no snapshot at step 100 "
+                     "(it has 1: 0)\n")
     assert cli.main(command[:-2]) == 1
     assert "--cracks needs --bonds" in capsys.readouterr().err
 
