@@ -7,7 +7,8 @@ experiment, for the segmentation crack density N_seg t/l.
     plies) for 90° plies of 0.1-0.5 mm against its misfit / eps_c; the experiment's
     saturation 0.68 (the paper: a lower bound).
 (b) saturation against ply thickness: the simulation's N_seg t/l at the end of the loading
-    (examples/thickness, ny = 10 ... 40 rows) by the compute's rule and the rule-free count of
+    (examples/thickness, ny = 10 ... 40 rows) by the deck's Nseg_t/l (the count by relief in logs
+    from 16 Dec 2026 on, the paper's cluster rule in older ones) and the rule-free count of
     `pyrocrack cuts` where the study wrote one, the MMD with equal plies (lambda = 1) and with
     0° plies of a fixed 0.2 mm, and the experiment.
 
@@ -123,12 +124,12 @@ def main():
         mean, error = rule_free_saturation(folder)
         free.append(mean)
         free_errors.append(error)
-        print(f"ny = {rows[-1]}: rule {means[-1]:.3f} ± {errors[-1]:.3f}, "
+        print(f"ny = {rows[-1]}: Nseg_t/l {means[-1]:.3f} ± {errors[-1]:.3f}, "
               f"cuts ≤ 25 % {mean:.3f} ± {error:.3f}")
     if rows:
         thick.errorbar(rows_to_mm(rows), means, yerr=errors, fmt="o-", color="tab:blue",
                        capsize=3, label="simulation m = 4, N_seg t/l at ε^m/ε_c = 6.2 by the "
-                       "compute's rule (a lower bound in thick plies)")
+                       "deck's Nseg_t/l (by relief; in logs before 16 Dec 2026 the paper's rule)")
         thick.errorbar(rows_to_mm(rows), free, yerr=free_errors, fmt="D-", color="tab:cyan",
                        capsize=3, label="simulation m = 4, rule-free: crack bands holding "
                        "≤ 25 % of their springs (pyrocrack cuts)")
