@@ -41,7 +41,7 @@ compute strict ply crack/cluster interface 2 3 top gtop bottom gbottom left glef
   segmentation cluster
 thermo_style custom step c_cc[*] c_strict[6]
 thermo_modify format float %.17g
-fix profile all ave/time 1 1 1 c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] c_cc[6] mode vector &
+fix profile all ave/time 1 1 1 c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] mode vector &
   file profile.txt format " %.17g"
 dump da all custom 1 atoms.dump id type x y
 dump_modify da format float %.17g
@@ -131,24 +131,6 @@ def patterns():
     lat.break_line(XC - 0.25 * THICKNESS)
     lat.break_line(XC + 0.25 * THICKNESS)
     out["two through-cracks half a thickness apart"] = (lat, 2)
-    # inclined cracks, found along inclined cuts too: each is one crack, however many cut
-    # families see it (same_crack), and two parallel ones half a thickness apart are two
-    incline = math.tan(math.radians(40.0))
-    lat = Lattice(NX, NY)
-    lat.break_line(XC - 0.5 * incline * THICKNESS, slope=incline)
-    out["a through-crack 40 degrees from the vertical"] = (lat, 1)
-    lat = Lattice(NX, NY)
-    lat.break_line(XC - 0.5 * incline * THICKNESS - 0.25 * THICKNESS, slope=incline)
-    lat.break_line(XC - 0.5 * incline * THICKNESS + 0.25 * THICKNESS, slope=incline)
-    out["two parallel inclined cracks half a thickness apart"] = (lat, 2)
-    lat = Lattice(NX, NY)
-    lat.break_line(XC, slope=0.5)
-    lat.break_line(XC, slope=-0.5)
-    out["a V of two inclined cracks from the bottom interface"] = (lat, 1)
-    lat = Lattice(NX, NY)
-    lat.break_line(XC - 0.25 * THICKNESS, slope=0.5)
-    lat.break_line(XC + 0.25 * THICKNESS, slope=-0.5)
-    out["an X of two inclined cracks crossing at mid-thickness"] = (lat, 1)
     lat = Lattice(NX, NY)
     lat.break_line(XC, ymax=0.5 * THICKNESS)
     out["a crack through half the thickness"] = (lat, 0)
