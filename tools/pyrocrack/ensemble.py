@@ -32,14 +32,22 @@ class SampleError(Exception):
 
 
 def parse_seeds(text):
-    """'1-9' or '1,4,7' or '3' -> list of ints."""
+    """'1-9' or '1,4,7' or '3' -> list of ints; a range from high to low, a seed given twice or
+    none at all is an error (it would run nothing, or one sample twice, and say it ran)."""
     seeds = []
     try:
         for part in text.split(","):
             low, _, high = part.partition("-")
-            seeds.extend(range(int(low), int(high or low) + 1))
+            low, high = int(low), int(high or low)
+            if high < low:
+                raise InputError(f"--seeds {text}: the range {part} runs backwards (write "
+                                 f"{high}-{low})")
+            seeds.extend(range(low, high + 1))
     except ValueError:
         raise InputError(f"--seeds {text}: expected e.g. 1-9 or 1,5,8") from None
+    twice = sorted({s for s in seeds if seeds.count(s) > 1})
+    if twice:
+        raise InputError(f"--seeds {text}: seed {', '.join(map(str, twice))} given twice")
     return seeds
 
 

@@ -90,6 +90,11 @@ def test_parse_seeds():
     assert ensemble.parse_seeds("5") == [5]
     with pytest.raises(InputError, match="--seeds 1-x"):
         ensemble.parse_seeds("1-x")
+    # issue 20, item 8: 3-1 ran nothing with exit code 0
+    with pytest.raises(InputError, match="the range 3-1 runs backwards"):
+        ensemble.parse_seeds("3-1")
+    with pytest.raises(InputError, match="seed 2 given twice"):
+        ensemble.parse_seeds("1-3,2")
 
 
 def test_records_skips_and_refuses_other_settings(tmp_path, capsys):
