@@ -47,6 +47,9 @@ def load_ensemble(folder, columns=()):
     samples = sorted((p for p in folder.glob("seed-*") if sample.logs(p)),
                      key=lambda p: [int(n) for n in re.findall(r"\d+", p.name)])
     if not samples:
+        if sample.logs(folder):
+            raise InputError(f"{folder}: one sample, not an ensemble of samples (seed-*/log.lammps)"
+                             f": give the folder that holds it, {folder.parent}")
         raise InputError(f"{folder}: no sample logs (seed-*/log.lammps)")
     tables = []
     for path in samples:

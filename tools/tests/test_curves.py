@@ -143,6 +143,10 @@ def test_decreasing_abscissa_is_refused(tmp_path):
 @pytest.mark.parametrize("arguments, message", [
     (["{tmp}/missing", "--y", "broken/bonds", "--png", "{tmp}/a.png"], "missing: no such folder"),
     (["{tmp}", "--y", "broken/bonds", "--png", "{tmp}/a.png"], "no sample logs"),
+    # issue 20, item 15: a sample's folder given for its ensemble's
+    (["{m2}/seed-1", "--y", "broken/bonds", "--png", "{tmp}/a.png"],
+     "seed-1: one sample, not an ensemble of samples (seed-*/log.lammps): give the folder that "
+     "holds it"),
     (["{m2}", "--y", "porosity", "--png", "{tmp}/a.png"],
      "no thermo column porosity (have: Step eps eps/eps_c broken/bonds Nseg_t/l)"),
     (["{m2}", "--y", "broken/bonds", "--png", "{tmp}/a.png", "--temperature", "{tmp}/none"],
