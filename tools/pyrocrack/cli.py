@@ -259,7 +259,14 @@ def build_parser():
 
 
 def main(argv=None):
-    args = build_parser().parse_args(argv)
+    parser = build_parser()
+    args, extra = parser.parse_known_args(argv)
+    # argparse fills `thermo LOG COLUMN...` before an option, so columns after --run come back
+    # unparsed: they are columns too
+    if extra and args.command == "thermo" and not any(e.startswith("-") for e in extra):
+        args.columns += extra
+    elif extra:
+        parser.error(f"unrecognized arguments: {' '.join(extra)}")
     try:
         return args.func(args)
     except (InputError, OSError) as error:

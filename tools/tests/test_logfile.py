@@ -56,6 +56,11 @@ def test_cli_prints_selected_columns(log, capsys):
     assert out == ["Step Temp", "10 0.5", "20 0.25"]
     assert cli.main(["thermo", "--run", "-2", str(log), "Step"]) == 0
     assert capsys.readouterr().out.split() == ["Step", "0", "10"]
+    # issue 20, item 15: the columns after the option were rejected
+    assert cli.main(["thermo", str(log), "--run", "-2", "Step"]) == 0
+    assert capsys.readouterr().out.split() == ["Step", "0", "10"]
+    assert cli.main(["thermo", str(log), "Step", "--run", "-2", "Temp"]) == 0
+    assert capsys.readouterr().out.split() == ["Step", "Temp", "0", "0", "10", "0.5"]
 
 
 def test_cli_prints_the_joined_record_of_a_sample_folder(tmp_path, capsys):
