@@ -40,6 +40,7 @@
 #include "error.h"
 #include "force.h"
 #include "group.h"
+#include "math_const.h"
 #include "memory.h"
 #include "update.h"
 
@@ -52,6 +53,7 @@
 #include <limits>
 
 using namespace LAMMPS_NS;
+using MathConst::MY_PI;
 namespace crack = pyrocrack::crack;
 
 namespace {
@@ -92,11 +94,13 @@ enum {
 };
 
 // global array: one row per bin of the profile along x
-enum { A_X, A_LOAD, A_CARRIED, A_STRAIN, A_CRACK, NARRAY_COLS };
+enum { A_X, A_LOAD, A_CARRIED, A_STRAIN, A_CRACK, A_INCLINE, NARRAY_COLS };
 
-// per bin, summed exactly: load carried and undamaged load (over the force scale), the rows'
-// span strain and free shrinkage, and how much of the bin horizontal springs cover
-enum { P_CARRIED, P_UNDAMAGED, P_STRAIN, P_SHRINKAGE, P_COVERED, PROFILE_SUMS };
+// per bin, summed exactly: load carried and undamaged load (over the force scale); per row and
+// bin the span strain and free shrinkage of its horizontal springs and how much of the bin they
+// cover
+enum { P_CARRIED, P_UNDAMAGED, PROFILE_SUMS };
+enum { R_STRAIN, R_SHRINKAGE, R_COVERED, ROW_SUMS };
 // resolution of the profile sums: 2^-40 of a bond's force scale, of a unit strain
 constexpr double PROFILE_QUANTUM = 0x1.0p-40;
 
@@ -145,7 +149,7 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), bond(nullptr), side_bit{}, outside(0u), outside_given(false),
     thickness_user(0.0), length_user(0.0), periodic_x(false), span_rule(SPAN_INSIDE),
     join_rhombus(false), segmentation_rule(SEG_RELIEF), bin_wanted(0.0), bins_unknown(false),
-    analysed_step(-1), nmax(0), maxbond(0), xall(nullptr), nstored(nullptr),
+    incline(MY_PI / 3.0), analysed_step(-1), nmax(0), maxbond(0), xall(nullptr), nstored(nullptr),
     stored_partner(nullptr), stored_type(nullptr), crack_of_atom(nullptr), maxlocal(0),
     local_rows(nullptr), nlocal_rows(0), local_rows_current(false), profile_rows(nullptr)
 {
@@ -234,6 +238,15 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
            : strcmp(arg[iarg], "share") == 0 ? relief.share
                                               : relief.cut) = value;
       iarg += 2;
+    } else if (strcmp(arg[iarg], "incline") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute crack/cluster incline", error);
+      const double degrees = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (degrees < 0.0 || degrees > 60.0)
+        error->all(FLERR, iarg + 1,
+                   "Compute crack/cluster: incline must be in [0, 60] degrees from the vertical, "
+                   "not {}", degrees);
+      incline = degrees * MY_PI / 180.0;
+      iarg += 2;
     } else if (strcmp(arg[iarg], "thickness") == 0 || strcmp(arg[iarg], "length") == 0) {
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, "compute crack/cluster " + std::string(arg[iarg]), error);
@@ -309,6 +322,37 @@ void ComputeCrackCluster::choose_bins()
                                      domain->xperiodic != 0);
 }
 
+/* ----------------------------------------------------------------------
+   the ply's rows for the inclined cuts: bands of the lattice's row height about the rows, the
+   lowest at the ply's lowest atom now; one band when incline is 0 (the vertical cuts alone)
+------------------------------------------------------------------------- */
+
+void ComputeCrackCluster::find_rows()
+{
+  rows = pyrocrack::load::Rows();
+  if (incline == 0.0) return;
+  double extent[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->mask[i] & groupbit) {
+      extent[0] = std::min(extent[0], atom->x[i][1]);
+      extent[1] = std::min(extent[1], -atom->x[i][1]);
+    }
+  double total[2];
+  MPI_Allreduce(extent, total, 2, MPI_DOUBLE, MPI_MIN, world);
+  if (total[0] > -total[1]) return;    // no atoms in the ply
+  double spacing = 0.0;
+  for (int t = 1; t <= atom->nbondtypes; ++t)
+    if (bond->is_spring(t)) spacing = std::max(spacing, bond->lattice_spacing(t));
+  rows.y0 = total[0];
+  rows.height = 0.5 * std::sqrt(3.0) * spacing;
+  rows.count = (int) std::floor((-total[1] - total[0]) / rows.height + 0.5) + 1;
+}
+
+int ComputeCrackCluster::profile_index(int row, int bin, int what) const
+{
+  return PROFILE_SUMS * bins.count + ROW_SUMS * (row * bins.count + bin) + what;
+}
+
 /* ---------------------------------------------------------------------- */
 
 ComputeCrackCluster::~ComputeCrackCluster()
@@ -338,7 +382,7 @@ bool ComputeCrackCluster::is_keyword(const char *word) const
 {
   for (const char *k : {"matrix", "interface", "top", "bottom", "left", "right", "outside", "join",
                         "span", "thickness", "length", "segmentation", "bin", "relaxed", "share",
-                        "cut"})
+                        "cut", "incline"})
     if (strcmp(word, k) == 0) return true;
   return false;
 }
@@ -394,6 +438,7 @@ void ComputeCrackCluster::init()
   check_side_groups();
   classify_bond_types();
   if (join_rhombus) require_rhombus_ghosts();
+  find_rows();
 
   // per atom: position, count, then (partner, type) of every stored bond
   comm_forward = 4 + 2 * atom->bond_per_atom;
@@ -647,7 +692,7 @@ void ComputeCrackCluster::analyse()
 
   double sums[NSUMS] = {0.0};
   double maxes[NMAXES] = {0.0, -NO_CRACK, -NO_CRACK};
-  work.profile.reset(PROFILE_SUMS * bins.count, PROFILE_QUANTUM);
+  work.profile.reset((PROFILE_SUMS + ROW_SUMS * rows.count) * bins.count, PROFILE_QUANTUM);
   work.force_scale = bond->force_scale();
   measure_owned_springs(lattice, work.edge_type, work.ymid, sums);
   reduce_profile();
@@ -835,23 +880,24 @@ void ComputeCrackCluster::deposit_profile(int i, int j, int type)
   const double scale = work.force_scale;
   auto &sums = work.profile;
   bool fits = true;
-  const auto add = [&](int b, int what, double value) {
-    fits &= sums.add(PROFILE_SUMS * b + what, value);
-  };
+  const auto add = [&](int index, double value) { fits &= sums.add(index, value); };
 
   const double carried = load::axial_force(bond->tension(type, r), delta[0], r) / scale;
-  bins.for_each_overlap(xa, xb, [&](int b, double f) { add(b, P_CARRIED, carried * f); });
+  bins.for_each_overlap(xa, xb,
+                        [&](int b, double f) { add(PROFILE_SUMS * b + P_CARRIED, carried * f); });
   if (load::is_horizontal(delta[0], delta[1])) {
     const double undamaged = load::undamaged_tension(bond->spring_stiffness(spring), r0, l0) / scale;
     const double middle = 0.5 * (xa + xb);
-    bins.for_each_overlap(middle - 0.5 * r0, middle + 0.5 * r0,
-                          [&](int b, double f) { add(b, P_UNDAMAGED, undamaged * f); });
+    bins.for_each_overlap(middle - 0.5 * r0, middle + 0.5 * r0, [&](int b, double f) {
+      add(PROFILE_SUMS * b + P_UNDAMAGED, undamaged * f);
+    });
     const double strain = load::span_strain(xb - xa, r0);
     const double shrinkage = load::free_shrinkage(r0, l0);
+    const int row = rows.of(xall[from][1] + 0.5 * delta[1]);
     bins.for_each_overlap(xa, xb, [&](int b, double f) {
-      add(b, P_STRAIN, strain * f);
-      add(b, P_SHRINKAGE, shrinkage * f);
-      add(b, P_COVERED, f);
+      add(profile_index(row, b, R_STRAIN), strain * f);
+      add(profile_index(row, b, R_SHRINKAGE), shrinkage * f);
+      add(profile_index(row, b, R_COVERED), f);
     });
   }
   if (!fits)
@@ -872,23 +918,48 @@ void ComputeCrackCluster::reduce_profile()
                 world);
   raw.swap(work.profile_total);
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  const auto total = [&](int b, int what) {
-    return work.profile.value(PROFILE_SUMS * b + what);
-  };
-  work.load.assign(bins.count, nan);
-  work.strain.assign(bins.count, nan);
+  const auto &sums = work.profile;
+  const int nbins = bins.count;
+  auto &row_strain = work.row_strain, &row_shrinkage = work.row_shrinkage;
+  row_strain.assign((std::size_t) rows.count * nbins, 0.0);
+  row_shrinkage.assign((std::size_t) rows.count * nbins, 0.0);
+  std::vector<std::int64_t> strain_sum(nbins, 0), shrinkage_sum(nbins, 0), covered(nbins, 0);
+  work.first_row = rows.count;
+  work.last_row = -1;
+  for (int row = 0; row < rows.count; ++row)
+    for (int b = 0; b < nbins; ++b) {
+      const std::int64_t cover = raw[profile_index(row, b, R_COVERED)];
+      if (cover > 0) {
+        work.first_row = std::min(work.first_row, row);
+        work.last_row = std::max(work.last_row, row);
+      }
+      covered[b] += cover;
+      strain_sum[b] += raw[profile_index(row, b, R_STRAIN)];
+      shrinkage_sum[b] += raw[profile_index(row, b, R_SHRINKAGE)];
+      row_strain[(std::size_t) row * nbins + b] = sums.value(profile_index(row, b, R_STRAIN));
+      row_shrinkage[(std::size_t) row * nbins + b] = sums.value(profile_index(row, b, R_SHRINKAGE));
+    }
+  work.load.assign(nbins, nan);
+  work.strain.assign(nbins, nan);
   // bins without ply (a periodic box wider than the ply) count as held and unloaded
-  std::vector<double> strain(bins.count, 0.0), load(bins.count, 0.0);
-  for (int b = 0; b < bins.count; ++b) {
-    if (total(b, P_COVERED) <= 0.0) continue;    // no ply here
-    const double undamaged = total(b, P_UNDAMAGED), shrinkage = total(b, P_SHRINKAGE);
+  std::vector<double> load(nbins, 0.0);
+  for (int b = 0; b < nbins; ++b) {
+    if (covered[b] <= 0) continue;    // no ply here
+    const double undamaged = sums.value(PROFILE_SUMS * b + P_UNDAMAGED);
     // at zero strain the ply is undamaged and held, the limits of both ratios
-    work.load[b] = undamaged > 0.0 ? total(b, P_CARRIED) / undamaged : 1.0;
-    work.strain[b] = shrinkage > 0.0 ? total(b, P_STRAIN) / shrinkage : 0.0;
-    strain[b] = work.strain[b];
+    work.load[b] = undamaged > 0.0 ? sums.value(PROFILE_SUMS * b + P_CARRIED) / undamaged : 1.0;
+    work.strain[b] = shrinkage_sum[b] > 0 ? (double) strain_sum[b] / (double) shrinkage_sum[b] : 0.0;
     load[b] = work.load[b];
   }
-  work.relief = pyrocrack::load::relief_cracks(strain, load, bins, relief);
+  if (work.last_row < work.first_row) {
+    work.relief.clear();    // no ply
+    return;
+  }
+  const int shifts = pyrocrack::load::max_shift(incline, work.first_row, work.last_row,
+                                                rows.height, bins.width);
+  work.relief = pyrocrack::load::inclined_relief_cracks(row_strain, row_shrinkage, load, bins,
+                                                        work.first_row, work.last_row, shifts,
+                                                        relief);
 }
 
 /* ----------------------------------------------------------------------
@@ -1010,7 +1081,8 @@ void ComputeCrackCluster::fill_global_vector(const double *total, const double *
 
 /* ----------------------------------------------------------------------
    the global array: per bin its centre, the load fraction, the load, the strain over the free
-   shrinkage, and 1 in the bins of a counted crack by relief
+   shrinkage, in the bins of a counted crack by relief its number (1, 2, ... along x) and the
+   x per unit height of the cut it was found on (0: vertical), elsewhere 0
 ------------------------------------------------------------------------- */
 
 void ComputeCrackCluster::fill_profile_rows()
@@ -1023,12 +1095,20 @@ void ComputeCrackCluster::fill_profile_rows()
     row[A_CARRIED] = work.profile.value(PROFILE_SUMS * b + P_CARRIED) * scale;
     row[A_STRAIN] = work.strain[b];
     row[A_CRACK] = 0.0;
+    row[A_INCLINE] = 0.0;
   }
-  for (const auto &crack : work.relief)
+  // the cut's x per unit height: shift bins over the ply's rows
+  const double ply_height = (work.last_row - work.first_row) * rows.height;
+  double number = 0.0;
+  for (const auto &crack : work.relief) {
+    number += 1.0;
+    const double slope = ply_height > 0.0 ? crack.shift * bins.width / ply_height : 0.0;
     for (int b = crack.first;; b = (b + 1) % bins.count) {
-      profile_rows[b][A_CRACK] = 1.0;
+      profile_rows[b][A_CRACK] = number;
+      profile_rows[b][A_INCLINE] = slope;
       if (b == crack.last) break;
     }
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -1156,5 +1236,5 @@ double ComputeCrackCluster::Workspace::memory_usage() const
       network.memory_usage() + bytes_of(member) + bytes_of(intact) + bytes_of(tag) +
       bytes_of(vertex_sides) + bytes_of(merged.cracks) +
       (double) profile.size() * sizeof(std::int64_t) + bytes_of(profile_total) + bytes_of(load) +
-      bytes_of(strain) + bytes_of(relief);
+      bytes_of(strain) + bytes_of(row_strain) + bytes_of(row_shrinkage) + bytes_of(relief);
 }

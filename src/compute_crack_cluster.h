@@ -87,7 +87,9 @@ class ComputeCrackCluster : public Compute {
   double bin_wanted;         // profile bin width as given, 0: the lattice spacing
   bool bins_unknown;         // no lattice spacing when the compute was defined
   pyrocrack::load::Relief relief;    // its thresholds (pyrocrack::load::relieves)
+  double incline;                    // the inclined cuts' largest angle from the vertical (rad)
   pyrocrack::load::Bins bins;
+  pyrocrack::load::Rows rows;        // the ply's rows (one band when incline is 0), from init()
 
   bigint analysed_step;
 
@@ -118,11 +120,14 @@ class ComputeCrackCluster : public Compute {
     // the last analysis's pieces (owned by `cracks`) and cracks across ranks, for the local rows
     const pyrocrack::crack::LocalPieces *pieces = nullptr;
     pyrocrack::crack::MergedCracks merged;
-    // the ply's profile along x: integrals over each bin of the load carried (N), the load of
-    // the undamaged ply (N0), the rows' strain and their free shrinkage (PROFILE_SUMS per bin)
+    // the ply's profile along x: integrals over each bin of the load carried (N) and the load
+    // of the undamaged ply (N0) (PROFILE_SUMS per bin), then per row and bin the strain, the
+    // free shrinkage and the bin's cover (ROW_SUMS)
     pyrocrack::load::ExactSums profile;
     std::vector<std::int64_t> profile_total;
     std::vector<double> load, strain;    // per bin: N / N0, strain / free shrinkage
+    std::vector<double> row_strain, row_shrinkage;    // per row and bin, for the inclined cuts
+    int first_row = 0, last_row = 0;                  // the rows with horizontal springs
     std::vector<pyrocrack::load::Opening> relief;
     double force_scale = 1.0;    // the bond style's, the unit of the load sums
     double memory_usage() const;
@@ -148,6 +153,8 @@ class ComputeCrackCluster : public Compute {
   void tally_crack(const pyrocrack::crack::Piece &piece, double *sums, double *maxes) const;
   void tally_side_atoms(double *sums) const;
   void choose_bins();
+  void find_rows();
+  int profile_index(int row, int bin, int what) const;
   double spring_delta(int i, int j, double *delta, int &from) const;
   void deposit_profile(int i, int j, int type);
   void reduce_profile();

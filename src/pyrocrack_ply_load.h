@@ -30,6 +30,14 @@
    cracks alike; the crack's opening stays. So cracks are counted by their
    openings between relieved stretches of ply (relief_cracks), the load is the
    measure of how much the ply still carries (saturation).
+
+   A crack that crosses the ply at an angle spreads its opening over the bins
+   it crosses, where the other rows have relaxed: the mean over the rows of a
+   vertical cut sees no opening there. Each row's strain is therefore kept,
+   and the same rule is applied along inclined cuts (cut_strain: row j read
+   row_shift bins aside), up to an angle from the vertical; a crack found
+   along several cuts is one crack (same_crack), counted along the least
+   inclined cut that sees it.
 ------------------------------------------------------------------------- */
 
 #ifndef PYROCRACK_PLY_LOAD_H
@@ -157,9 +165,11 @@ inline double free_shrinkage(double r0, double l0)
 // An opening: a run of bins [first, last] where e > 0, its opening in units of the free
 // shrinkage (the length of ply whose shrinkage it takes up, sum of e times the bin width), its
 // position (the e-weighted mean of the bin centres) and the least load fraction through it.
+// shift: the cut family it was found on (row_shift), 0 for vertical cuts.
 struct Opening {
   int first, last;
   double opening, x, load;
+  int shift = 0;
 };
 
 // A stretch of ply between two openings (or an opening and an end): its bins, the contraction
@@ -288,6 +298,121 @@ inline std::vector<Opening> relief_cracks(const std::vector<double> &e,
       c.last = (c.last + start) % (int) e.size();
       cracks.push_back(c);
     }
+  return cracks;
+}
+
+// The ply's rows: bands one row height high about the lattice's rows, the lowest at y0 (the
+// lowest atom of the ply), so that a horizontal spring's row is its midpoint's nearest row.
+struct Rows {
+  double y0 = 0.0, height = 1.0;
+  int count = 1;
+  int of(double y) const
+  {
+    const int row = (int) std::floor((y - y0) / height + 0.5);
+    return std::min(count - 1, std::max(0, row));
+  }
+};
+
+// How many bins a cut at `angle` (radians from the vertical) moves across the ply's rows
+// first..last: the largest shift of the cut families.
+inline int max_shift(double angle, int first, int last, double row_height, double bin_width)
+{
+  if (last <= first || !(angle > 0.0)) return 0;
+  return (int) std::floor(std::tan(angle) * (last - first) * row_height / bin_width + 1e-9);
+}
+
+// The cut family `shift` moves by `shift` bins from the lowest ply row (first) to the highest
+// (last), about the middle: row j is read this many bins aside. Rounded half up, the same in
+// the Python reference.
+inline int row_shift(int shift, int row, int first, int last)
+{
+  if (last <= first) return 0;
+  return (int) std::floor(shift * (row - 0.5 * (first + last)) / (last - first) + 0.5);
+}
+
+// e along the cuts of one family: per bin b (the cut's position at mid-height), the strain sums
+// of rows first..last at b + row_shift over their shrinkage sums; sums[row * nbins + bin]. A
+// cut past an end of a non-periodic ply has fewer rows; where none has shrinkage, e = 0.
+inline std::vector<double> cut_strain(const std::vector<double> &strain,
+                                      const std::vector<double> &shrinkage, int nbins, int first,
+                                      int last, int shift, bool periodic)
+{
+  std::vector<double> e(nbins, 0.0), free(nbins, 0.0);
+  for (int row = first; row <= last; ++row) {
+    const int aside = row_shift(shift, row, first, last);
+    for (int b = 0; b < nbins; ++b) {
+      int at = b + aside;
+      if (periodic)
+        at = ((at % nbins) + nbins) % nbins;
+      else if (at < 0 || at >= nbins)
+        continue;
+      e[b] += strain[(std::size_t) row * nbins + at];
+      free[b] += shrinkage[(std::size_t) row * nbins + at];
+    }
+  }
+  for (int b = 0; b < nbins; ++b) e[b] = free[b] > 0.0 ? e[b] / free[b] : 0.0;
+  return e;
+}
+
+// How many bins an opening covers (on a periodic line it may wrap).
+inline int bins_wide(const Opening &o, const Bins &bins)
+{
+  return (o.last - o.first + bins.count) % bins.count + 1;
+}
+
+// Whether two cracks are one: their cuts come, in some row, within one bin plus half their
+// widths of each other (their openings touch or overlap there). A crack found along a vertical
+// and an inclined cut, or the two arms of a V or an X, are one crack.
+inline bool same_crack(const Opening &a, const Opening &b, const Bins &bins, int first, int last)
+{
+  const double reach = bins.width * (1.0 + 0.5 * (bins_wide(a, bins) + bins_wide(b, bins)));
+  for (int row = first; row <= last; ++row) {
+    double d = a.x - b.x +
+        bins.width * (row_shift(a.shift, row, first, last) - row_shift(b.shift, row, first, last));
+    if (bins.periodic) d -= bins.length() * std::nearbyint(d / bins.length());
+    if (std::fabs(d) <= reach) return true;
+  }
+  return false;
+}
+
+// The counted cracks along vertical and inclined cuts, in order along x. Every family's counted
+// cracks (relief_cracks; the vertical cuts with the load n, the inclined ones by the strain
+// alone: the load profile is that of vertical lines) are candidates, taken vertical first, then
+// by growing inclination (-1, +1, -2, ...; along x within a family); one that is the same crack
+// as one taken (same_crack) is left out. A crack the vertical cuts see is counted as they see
+// it; one smeared over their bins is counted along the cut that follows it. Two inclined cracks
+// that overlap along x inside the ply are one opening to the vertical cuts, and one crack here.
+// strain, shrinkage: the rows' sums (cut_strain).
+inline std::vector<Opening> inclined_relief_cracks(const std::vector<double> &strain,
+                                                   const std::vector<double> &shrinkage,
+                                                   const std::vector<double> &n,
+                                                   const Bins &bins, int first, int last,
+                                                   int shifts, const Relief &thresholds)
+{
+  const std::vector<double> unloaded(bins.count, 0.0);
+  std::vector<Opening> candidates;
+  for (int shift = -shifts; shift <= shifts; ++shift) {
+    const auto e = cut_strain(strain, shrinkage, bins.count, first, last, shift, bins.periodic);
+    for (Opening c : relief_cracks(e, shift == 0 ? n : unloaded, bins, thresholds)) {
+      c.shift = shift;
+      candidates.push_back(c);
+    }
+  }
+  const auto less_inclined = [](const Opening &a, const Opening &b) {
+    if (std::abs(a.shift) != std::abs(b.shift)) return std::abs(a.shift) < std::abs(b.shift);
+    if (a.shift != b.shift) return a.shift < b.shift;
+    return a.x < b.x;
+  };
+  std::sort(candidates.begin(), candidates.end(), less_inclined);
+  std::vector<Opening> cracks;
+  for (const Opening &c : candidates) {
+    const bool known = std::any_of(cracks.begin(), cracks.end(), [&](const Opening &o) {
+      return same_crack(o, c, bins, first, last);
+    });
+    if (!known) cracks.push_back(c);
+  }
+  std::sort(cracks.begin(), cracks.end(),
+            [](const Opening &a, const Opening &b) { return a.x < b.x; });
   return cracks;
 }
 

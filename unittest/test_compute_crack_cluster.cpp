@@ -209,7 +209,7 @@ TEST_F(ComputeCrackClusterTest, OutputKindsAndUserLengths)
   EXPECT_EQ(cc->extvector, 0);
   EXPECT_EQ(cc->array_flag, 1);    // the profile along x: 12 bins of the 12-spacing periodic box
   EXPECT_EQ(cc->size_array_rows, 12);
-  EXPECT_EQ(cc->size_array_cols, 5);
+  EXPECT_EQ(cc->size_array_cols, 6);
   EXPECT_EQ(cc->extarray, 0);
   EXPECT_NEAR(evaluate("c_cc[3][1]"), -0.01 + 2.5, 1e-12);    // the third bin's centre
   EXPECT_DOUBLE_EQ(evaluate("c_cc[3][2]"), 1.0);    // zero strain: undamaged and held

@@ -216,3 +216,84 @@ TEST(PlyLoadRelief, ThresholdsMoveTheCountWhereTheyShould)
   // the share: each opening takes up exactly its due (4 = half of 4 + half of 4)
   EXPECT_EQ(relief_cracks(e, flat(e.size(), 0.4), bins, Relief{0.3, 1.0, 0.5}).size(), 2u);
 }
+
+// the inclined cuts: rows read whole bins aside, rounded half up, from -shift/2 to +shift/2
+TEST(PlyLoadInclined, RowShiftsAndTheLargestShift)
+{
+  EXPECT_EQ(row_shift(8, 0, 0, 8), -4);
+  EXPECT_EQ(row_shift(8, 4, 0, 8), 0);
+  EXPECT_EQ(row_shift(8, 8, 0, 8), 4);
+  EXPECT_EQ(row_shift(1, 8, 0, 8), 1);    // 0.5 rounds up
+  EXPECT_EQ(row_shift(1, 0, 0, 8), 0);    // -0.5 rounds up
+  EXPECT_EQ(row_shift(5, 3, 3, 3), 0);    // one row: no inclination
+  // 60 degrees over 8 rows of height sqrt(3)/2 with bins of 1: tan 60 * 6.93 = 12
+  EXPECT_EQ(max_shift(M_PI / 3.0, 0, 8, 0.5 * std::sqrt(3.0), 1.0), 12);
+  EXPECT_EQ(max_shift(0.0, 0, 8, 0.5 * std::sqrt(3.0), 1.0), 0);
+}
+
+namespace {
+// rows 0..8 of 30 bins, relaxed (e = -1) but for a crack opening `open` in row j at bin
+// 11 + j: a crack across the ply at 8 bins over its height, at bin 15 at mid-height
+struct DiagonalCrack {
+  static constexpr int rows = 9, nbins = 30;
+  std::vector<double> strain, shrinkage;
+  explicit DiagonalCrack(double open) : strain(rows * nbins, -1.0), shrinkage(rows * nbins, 1.0)
+  {
+    for (int j = 0; j < rows; ++j) strain[j * nbins + 11 + j] = open;
+  }
+};
+}    // namespace
+
+TEST(PlyLoadInclined, CutStrainFollowsTheCut)
+{
+  const DiagonalCrack crack(7.5);
+  const auto vertical = cut_strain(crack.strain, crack.shrinkage, 30, 0, 8, 0, false);
+  EXPECT_DOUBLE_EQ(vertical[15], (7.5 - 8.0) / 9.0);    // one row open, eight relaxed
+  const auto along = cut_strain(crack.strain, crack.shrinkage, 30, 0, 8, 8, false);
+  EXPECT_DOUBLE_EQ(along[15], 7.5);
+  EXPECT_DOUBLE_EQ(along[14], -1.0);
+  // near the ends of a non-periodic ply a cut has fewer rows; a periodic one wraps
+  EXPECT_DOUBLE_EQ(along[0], -1.0);
+  const auto wrapped = cut_strain(crack.strain, crack.shrinkage, 30, 0, 8, 8, true);
+  EXPECT_DOUBLE_EQ(wrapped[15], 7.5);
+  EXPECT_DOUBLE_EQ(wrapped[1], -1.0);
+}
+
+TEST(PlyLoadInclined, ACrackTheVerticalCutsMissIsCountedAlongItsCut)
+{
+  // its opening (7.5 free-shrinkage lengths) takes up more than its share (1/2 of half the
+  // neighbours' 29); along vertical cuts the relaxed rows outweigh it
+  const DiagonalCrack crack(7.5);
+  const Bins bins = Bins::over(0.0, 30.0, 1.0, false);
+  const std::vector<double> n(30, 0.0);
+  EXPECT_TRUE(inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 0, Relief())
+                  .empty());
+  const auto cracks =
+      inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 12, Relief());
+  // counted once, along the least inclined cut that sees it (the families are taken by growing
+  // inclination): near its own 8 bins over the height, at bin 15 at mid-height
+  ASSERT_EQ(cracks.size(), 1u);
+  EXPECT_GE(cracks[0].shift, 6);
+  EXPECT_LE(cracks[0].shift, 8);
+  EXPECT_NEAR(cracks[0].x, 15.5, 1.0);
+}
+
+TEST(PlyLoadInclined, ACrackSeenAlongSeveralCutsIsOneCrack)
+{
+  // wider open, the vertical cuts see it too (over the 9 bins it crosses): counted as they see
+  // it, the inclined families' sharper views of it are the same crack
+  const DiagonalCrack crack(20.0);
+  const Bins bins = Bins::over(0.0, 30.0, 1.0, false);
+  const std::vector<double> n(30, 0.0);
+  const auto cracks =
+      inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 12, Relief());
+  ASSERT_EQ(cracks.size(), 1u);
+  EXPECT_EQ(cracks[0].shift, 0);
+  EXPECT_EQ(cracks[0].first, 11);
+  EXPECT_EQ(cracks[0].last, 19);
+  // same_crack: cuts that come within one bin plus half their widths in some row
+  Opening a{15, 15, 0.0, 15.5, 0.0, 8}, b{15, 15, 0.0, 15.5, 0.0, -8};    // an X: they cross
+  EXPECT_TRUE(same_crack(a, b, bins, 0, 8));
+  Opening c{25, 25, 0.0, 25.5, 0.0, 0};    // 10 bins aside, never nearer than 6
+  EXPECT_FALSE(same_crack(a, c, bins, 0, 8));
+}

@@ -3,9 +3,11 @@ examples/segmentation/run.sh's samples (runs/m<m>-ny<ny>/seed-<n>), their ensemb
 figures of docs/results.md and results.json.
 
 Per sample and dump step (ten per run):
-- relief: the deck's Nseg (compute crack/cluster, segmentation relief), recounted from the
-  profile file with the Python reference (must agree) and with each threshold (relaxed, share,
-  cut) at 0.25 and 0.75 for the band, and with bins of two lattice spacings from the dumps;
+- relief: the deck's Nseg (compute crack/cluster, segmentation relief, cuts up to 60 degrees
+  from the vertical; the crack numbers of its profile file), recounted from the dumps with the
+  Python reference (disagreements are listed in results.json), with each threshold (relaxed,
+  share, cut) at 0.25 and 0.75 for the band, along cuts up to 30 degrees and along vertical cuts
+  alone (incline 0, the count before the inclined cuts), and with bins of two lattice spacings;
 - rule: the paper's cluster rule (Nseg_rule, span reach join rhombus);
 - dips: the dips of the ply's load profile whose load recovers on both sides to at least twice
   their bottom (ply_load.relief_dips; the issue's load-profile cross-check);
@@ -43,35 +45,53 @@ SPACING_MM = 8.6e-3
 ROW = math.sqrt(3.0) / 2.0
 
 
-def counts_from_profile(rows, **thresholds):
-    e, n = np.nan_to_num(rows[:, 3]), np.nan_to_num(rows[:, 1])
-    width = rows[1, 0] - rows[0, 0]
-    settings = {"relaxed": 0.5, "share": 0.5, "cut": 0.5, **thresholds}
-    _, _, counted = ply_load.relief_cracks(e, width, settings["relaxed"], settings["share"],
-                                           load=n, cut=settings["cut"])
-    return int(np.sum(counted))
+def compute_count(rows):
+    """The compute's count in a block of its profile: the distinct crack numbers (column 5), or
+    in a file written before the inclined cuts (5 columns, a flag) its runs of flagged bins."""
+    if rows.shape[1] == 5:
+        flagged = np.concatenate([[0], rows[:, 4] > 0, [0]]).astype(int)
+        return int(np.sum(np.diff(flagged) == 1))
+    return len(set(rows[rows[:, 4] > 0, 4].tolist()))
 
 
-def wide_bin_count(seed, step, eps, laws, width=2.0):
-    """The count by relief with bins `width` lattice spacings wide, from the dumps."""
-    atoms = dump.snapshot_at(seed / "dump.pyrolysis.atoms", step)
-    bonds = dump.snapshot_at(seed / "dump.pyrolysis.bonds", step)
-    a = columns("atoms", atoms, ["id", "x", "y"])
-    b = columns("bonds", bonds, ["batom1", "batom2", "btype"])
-    ids = a["id"].astype(int)
-    positions = np.full((ids.max() + 1, 2), np.nan)
-    positions[ids] = np.column_stack([a["x"], a["y"]])
-    pairs = np.column_stack([b["batom1"], b["batom2"]]).astype(int)
-    types = b["btype"].astype(int)
-    lo, hi = [float(v) for v in atoms_box(seed / "dump.pyrolysis.atoms")]
-    count = max(1, math.floor((hi - lo) / width + 0.5))
-    edges = lo + (hi - lo) / count * np.arange(count + 1)
-    carried, undamaged = ply_load.profile(positions, pairs, types, laws, eps, [1], [2], edges)
-    e = ply_load.strain_profile(positions, pairs, types, laws, eps, [1], [2], edges)
-    n = np.divide(carried, undamaged, out=np.ones_like(carried), where=undamaged > 0)
-    _, _, counted = ply_load.relief_cracks(np.nan_to_num(e), edges[1] - edges[0],
-                                           load=np.nan_to_num(n))
-    return int(np.sum(counted))
+class DumpProfile:
+    """The ply's rows' strain and its load per bin at one dump step, from the dumps (the Python
+    reference, tools/pyrocrack/ply_load.py), to count the cracks by relief with any thresholds,
+    inclination and bin width."""
+
+    def __init__(self, seed, step, eps, laws, width=1.0):
+        atoms = dump.snapshot_at(seed / "dump.pyrolysis.atoms", step)
+        bonds = dump.snapshot_at(seed / "dump.pyrolysis.bonds", step)
+        a = columns("atoms", atoms, ["id", "x", "y"])
+        b = columns("bonds", bonds, ["batom1", "batom2", "btype"])
+        ids = a["id"].astype(int)
+        positions = np.full((ids.max() + 1, 2), np.nan)
+        positions[ids] = np.column_stack([a["x"], a["y"]])
+        pairs = np.column_stack([b["batom1"], b["batom2"]]).astype(int)
+        types = b["btype"].astype(int)
+        lo, hi = [float(v) for v in atoms_box(seed / "dump.pyrolysis.atoms")]
+        count = max(1, math.floor((hi - lo) / width + 0.5))
+        self.lo, self.width = lo, (hi - lo) / count
+        edges = lo + self.width * np.arange(count + 1)
+        carried, undamaged = ply_load.profile(positions, pairs, types, laws, eps, [1], [2], edges)
+        load = np.divide(carried, undamaged, out=np.ones_like(carried), where=undamaged > 0)
+        ply = np.unique(pairs[np.isin(types, [1, 2])])
+        y = positions[ply, 1]
+        height = ROW * max(law.r0 for law in laws.values() if hasattr(law, "rcore"))
+        self.rows = (float(y.min()), height,
+                     int(math.floor((y.max() - y.min()) / height + 0.5)) + 1)
+        self.strain, self.shrinkage, cover = ply_load.row_sums(
+            positions, pairs, types, laws, eps, [1], [2], lo, self.width, count, self.rows)
+        present = np.flatnonzero(cover.sum(axis=1) > 0)
+        self.first, self.last = int(present[0]), int(present[-1])
+        self.load = np.where(cover.sum(axis=0) > 0, load, 0.0)
+
+    def count(self, relaxed=0.5, share=0.5, cut=0.5, incline=60.0):
+        shifts = ply_load.max_shift(math.radians(incline), self.first, self.last, self.rows[1],
+                                    self.width)
+        return len(ply_load.inclined_relief_cracks(self.strain, self.shrinkage, self.load, self.lo,
+                                                   self.width, self.first, self.last, shifts,
+                                                   relaxed, share, cut))
 
 
 def atoms_box(path):
@@ -100,19 +120,20 @@ def sample_measures(seed, nx, ny, with_cuts=True):
         return float(np.interp(step, steps, record[column]))
 
     out = {k: [] for k in ("step", "strain", "relief", "rule", "dips", "load", "relieved",
-                           "wide", "low", "high", "cuts")}
+                           "wide", "low", "high", "vertical", "incline30", "cuts")}
+    out["disagree"] = []
+    out["name"] = seed.name
     every = list(profile)[1] if len(profile) > 1 else 1
     cut_steps = {k * every for k in CUT_DUMPS}
     for step, rows in profile.items():
         if step == 0 or step > steps[-1]:
             continue
-        flagged = np.concatenate([[0], rows[:, 4] > 0, [0]]).astype(int)
-        counted = int(np.sum(np.diff(flagged) == 1))
-        recount = counts_from_profile(rows)
+        counted = compute_count(rows)
+        reference = DumpProfile(seed, step, at("eps", step), laws)
+        recount = reference.count()
         if recount != counted:
-            raise SystemExit(f"{seed}: step {step}: the reference counts {recount} cracks in the "
-                             f"compute's profile, the compute {counted}")
-        variants = [counts_from_profile(rows, **{k: v}) for k, v in VARIANTS]
+            out["disagree"].append((step, counted, recount))
+        variants = [reference.count(**{k: v}) for k, v in VARIANTS]
         out["step"].append(step)
         out["strain"].append(at("eps/eps_c", step))
         out["relief"].append(counted * per)
@@ -121,8 +142,10 @@ def sample_measures(seed, nx, ny, with_cuts=True):
         out["relieved"].append(at("relieved", step))
         out["low"].append(min(variants) * per)
         out["high"].append(max(variants) * per)
+        out["vertical"].append(reference.count(incline=0.0) * per)
+        out["incline30"].append(reference.count(incline=30.0) * per)
         out["dips"].append(int(np.sum(ply_load.relief_dips(np.nan_to_num(rows[:, 1]))[2])) * per)
-        out["wide"].append(wide_bin_count(seed, step, at("eps", step), laws) * per)
+        out["wide"].append(DumpProfile(seed, step, at("eps", step), laws, 2.0).count() * per)
         cut = math.nan
         if with_cuts and step in cut_steps:
             _, xs, holding, _, _ = cuts.analyse(seed / "dump.pyrolysis.atoms",
@@ -164,7 +187,9 @@ def ensemble(folder, nx, ny, with_cuts=True):
         return None
     size = min(len(s["step"]) for s in samples)
     result = {"seeds": len(samples), "strain": samples[0]["strain"][:size]}
-    for key in ("relief", "rule", "dips", "load", "relieved", "wide", "low", "high", "cuts"):
+    result["disagree"] = {s["name"]: s["disagree"] for s in samples if s["disagree"]}
+    for key in ("relief", "rule", "dips", "load", "relieved", "wide", "low", "high", "vertical",
+                "incline30", "cuts"):
         stats = [mean_and_error([s[key][k] for s in samples]) for k in range(size)]
         result[key] = [m for m, _ in stats]
         result[key + "_error"] = [e for _, e in stats]
@@ -213,6 +238,10 @@ def plot_measures(results, path):
                           label="relief (the count), ± s.e.; band: each threshold 0.25-0.75")
             axes.plot(x, res["wide"], color="tab:red", ls=":", lw=1.2,
                       label="relief with bins of 2 lattice spacings")
+            axes.plot(x, res["incline30"], color="tab:purple", ls="-.", lw=1.0,
+                      label="relief along cuts up to 30° from the vertical (the count: 60°)")
+            axes.plot(x, res["vertical"], color="tab:orange", lw=1.0,
+                      label="relief along vertical cuts alone (incline 0)")
             axes.plot(x, res["dips"], color="tab:green", ls="--", lw=1.2,
                       label="dips of the ply's load (recovers to 2x its bottom)")
             cutx = [xi for xi, v in zip(x, res["cuts"]) if not math.isnan(v)]

@@ -21,7 +21,7 @@ VECTOR = ["nbonds", "nbroken", "fraction", "ncracks", "nopen", "nseg", "seg_dens
           "delam_bottom_length", "spacing", "thickness", "length", "pieces", "segments",
           "load", "nseg_relief", "seg_density_relief", "nseg_cluster", "seg_density_cluster",
           "relieved"]
-ARRAY = ["x", "load", "carried", "strain", "crack"]
+ARRAY = ["x", "load", "carried", "strain", "crack", "incline"]
 LOCAL = ["atom1", "atom2", "crack", "segmentation", "open", "area", "xmid", "ymid"]
 SIDES = ("top", "bottom", "left", "right")
 
@@ -63,7 +63,7 @@ def read_dump_atoms(path):
 def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_length,
             outside=None, periodic=None, thickness=None, length=None, join="triangle",
             span="inside", laws=None, eps=0.0, segmentation="relief", bin=None, relaxed=0.5,
-            share=0.5, cut=0.5, box=None):
+            share=0.5, cut=0.5, box=None, incline=60.0):
     """All outputs of compute crack/cluster for one configuration.
 
     atoms {id: (type, x, y)}; bonds [(type, a, b)]; ply: the compute group's atom IDs; sides
@@ -75,7 +75,8 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     laws {type: quasistatic.Spring or Contact} and the matrix strain eps give the profile along
     x (tools/pyrocrack/ply_load.py) with bins about `bin` wide (default the largest r0 of the
     spring types) over the box's x bounds `box` (xlo, xhi; `periodic` when x is periodic), and
-    from it the segmentation by relief (relaxed, share, cut); `segmentation`
+    from it the segmentation by relief (relaxed, share, cut; inclined cuts up to `incline`
+    degrees from the vertical); `segmentation`
     (relief or cluster, the compute's keyword) picks which count is "nseg".
     Returns {"vector": {name: value}, "local": rows sorted by atom IDs, "peratom": {id: crack},
     "array": rows of the profile, as ARRAY}.
@@ -194,7 +195,8 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
         array, relief_x, relieved = [], [], math.nan
     else:
         array, relief_x, relieved = ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws,
-                                                eps, bin, relaxed, share, cut, periodic, box)
+                                                eps, bin, relaxed, share, cut, periodic, box,
+                                                incline)
     nseg = len(relief_x) if segmentation == "relief" else len(seg)
     if segmentation == "relief":
         seg_x = relief_x
@@ -217,7 +219,7 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     }
     vector["pieces"], vector["segments"] = network_pieces(ply, bonds, matrix, sides)
     carried = sum(row[2] for row in array)
-    undamaged = sum(row[5] for row in array)
+    undamaged = sum(row[6] for row in array)
     in_ply = [row for row in array if not math.isnan(row[3])]
     vector["load"] = carried / undamaged if undamaged > 0 else (1.0 if array else math.nan)
     vector["nseg_relief"] = len(relief_x) if array else math.nan
@@ -225,7 +227,7 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     vector["nseg_cluster"] = len(seg)
     vector["seg_density_cluster"] = len(seg) * t / l
     vector["relieved"] = relieved / len(in_ply) if in_ply else math.nan
-    array = [row[:5] for row in array]
+    array = [row[:6] for row in array]
     local = []
     peratom = {i: 0 for i in atoms}
     for (a, b, _), lab, (area_ij, xmid, ymid) in zip(cracks, label, spring_values):
@@ -239,9 +241,10 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
 
 
 def ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws, eps, width, relaxed, share, cut,
-                periodic, box):
-    """Rows (x, load fraction, load, strain over free shrinkage, crack flag, undamaged load) of
-    the compute's bins, the positions of the cracks by relief, and how many bins are relieved."""
+                periodic, box, incline=60.0):
+    """Rows (x, load fraction, load, strain over free shrinkage, crack number, incline, undamaged
+    load) of the compute's bins, the positions of the cracks by relief, and how many bins are
+    relieved."""
     ids = sorted(atoms)
     positions = np.full((max(ids) + 1, 2), np.nan)
     for i in ids:
@@ -250,34 +253,47 @@ def ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws, eps, width, rela
                if (t in matrix or t in matrix_broken) and a in ply and b in ply]
     pairs = np.array([(a, b) for _, a, b in springs], dtype=int).reshape(-1, 2)
     types = np.array([t for t, _, _ in springs], dtype=int)
-    width = width or max(law.r0 for law in laws.values() if hasattr(law, "rcore"))
+    spacing = max(law.r0 for law in laws.values() if hasattr(law, "rcore"))
+    width = width or spacing
     lo, hi = periodic or box
     period = (lo, hi - lo) if periodic else None
     count = max(1, math.floor((hi - lo) / width + 0.5))
     edges = lo + (hi - lo) / count * np.arange(count + 1)
+    width = edges[1] - edges[0]
     carried, undamaged = ply_load.profile(positions, pairs, types, laws, eps, matrix,
                                           matrix_broken, edges, period)
-    strain = ply_load.strain_profile(positions, pairs, types, laws, eps, matrix, matrix_broken,
-                                     edges, period)
+    rows = (0.0, 1.0, 1)
+    if incline > 0:
+        y = np.array([atoms[i][2] for i in ply])
+        height = 0.5 * math.sqrt(3.0) * spacing
+        rows = (float(y.min()), height, int(math.floor((y.max() - y.min()) / height + 0.5)) + 1)
+    row_strain, row_shrinkage, row_cover = ply_load.row_sums(
+        positions, pairs, types, laws, eps, matrix, matrix_broken, lo, width, count, rows, period)
+    covered = row_cover.sum(axis=0)
+    shrinkage = row_shrinkage.sum(axis=0)
+    strain = np.divide(row_strain.sum(axis=0), shrinkage, out=np.zeros(count),
+                       where=shrinkage > 0)
+    strain = np.where(covered > 0, strain, np.nan)
     load = np.where(np.isnan(strain), np.nan,
                     np.divide(carried, undamaged, out=np.ones_like(carried), where=undamaged > 0))
-    ranges, _, counted = ply_load.relief_cracks(np.nan_to_num(strain), edges[1] - edges[0],
-                                                relaxed, share, periodic=bool(periodic),
-                                                load=np.nan_to_num(load), cut=cut)
+    in_rows = np.flatnonzero(row_cover.sum(axis=1) > 0)
+    flag, slope, crack_x = np.zeros(count), np.zeros(count), []
+    if len(in_rows):
+        first, last = int(in_rows[0]), int(in_rows[-1])
+        shifts = ply_load.max_shift(math.radians(incline), first, last, rows[1], width)
+        cracks = ply_load.inclined_relief_cracks(row_strain, row_shrinkage, np.nan_to_num(load),
+                                                 lo, width, first, last, shifts, relaxed, share,
+                                                 cut, periodic=bool(periodic))
+        height = (last - first) * rows[1]
+        for number, (a, b, x, shift) in enumerate(cracks, start=1):
+            bins = np.arange(a, b + 1) if a <= b else np.r_[a:count, 0:b + 1]
+            flag[bins] = number
+            slope[bins] = shift * width / height if height > 0 else 0.0
+            crack_x.append(x)
     centres = 0.5 * (edges[1:] + edges[:-1])
-    flag = np.zeros(count)
-    crack_x = []
-    for (first, last), is_crack in zip(ranges, counted):
-        if not is_crack:
-            continue
-        bins = np.arange(first, last + 1) if first <= last else np.r_[first:count, 0:last + 1]
-        flag[bins] = 1.0
-        x = np.where(bins < first, centres[bins] + (hi - lo), centres[bins])
-        centre = np.sum(strain[bins] * x) / np.sum(strain[bins])
-        crack_x.append(centre - (hi - lo) if periodic and centre >= hi else centre)
     relieved = int(np.sum(strain[~np.isnan(strain)] <= -relaxed))
-    rows = [list(row) for row in zip(centres, load, carried, strain, flag, undamaged)]
-    return rows, sorted(crack_x), relieved
+    rows = [list(row) for row in zip(centres, load, carried, strain, flag, slope, undamaged)]
+    return rows, crack_x, relieved
 
 
 def network_pieces(ply, bonds, matrix, sides):

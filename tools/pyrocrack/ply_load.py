@@ -16,10 +16,17 @@ segmentation crack is an opening (a run of e > 0) between two stretches of ply t
 relieved: each shrank somewhere by more than `relaxed` of its free shrinkage, and the opening
 takes up at least `share` of half of their two contractions.
 
+A crack that crosses the ply at an angle spreads its opening over the bins it crosses, where
+the other rows have relaxed: each row's strain is kept (row_sums), and the rule is applied along
+inclined cuts too (cut_strain: row j read row_shift bins aside) up to an angle from the vertical;
+a crack found along several cuts is one crack (same_crack, inclined_relief_cracks).
+
 The dips of the load (relief_dips) are the cross-check of the issue that asked for this count:
 a dip whose load recovers on both sides to at least 1/relief times its bottom (scipy's peak
 prominence of -n).
 """
+import math
+
 import numpy as np
 from scipy.signal import find_peaks, peak_prominences
 
@@ -63,6 +70,129 @@ def bin_means(edges, lo, hi, value, period=None):
             overlap = np.clip(np.minimum(b, edges[k + 1]) - np.maximum(a, edges[k]), 0.0, None)
             out[k] += np.sum(value * overlap) / width[k]
     return out
+
+
+def binned(lo_edge, width, count, lo, hi, value, index=None, nindex=1, period=None):
+    """Per (index, bin) of `count` equal bins from lo_edge: the sum of value * overlap / width of
+    the intervals [lo, hi] (shorter than the line), as bin_means, vectorised."""
+    out = np.zeros(nindex * count)
+    index = np.zeros(len(lo), dtype=int) if index is None else np.asarray(index)
+    value = np.broadcast_to(np.asarray(value, dtype=float), lo.shape)
+    shifts = (0.0,) if period is None else (-period[1], 0.0, period[1])
+    for shift in shifts:
+        a, b = lo + shift - lo_edge, hi + shift - lo_edge
+        first = np.floor(a / width).astype(int)
+        spread = int(np.max(np.floor(b / width).astype(int) - first, initial=0))
+        for k in range(spread + 1):
+            bin_ = first + k
+            overlap = np.clip(np.minimum(b, (bin_ + 1) * width) - np.maximum(a, bin_ * width),
+                              0.0, None)
+            on = (bin_ >= 0) & (bin_ < count) & (overlap > 0)
+            np.add.at(out, index[on] * count + bin_[on], value[on] * overlap[on] / width)
+    return out.reshape(nindex, count)
+
+
+def row_of(y, y0, height, count):
+    """The row of height `height` about the lattice rows from y0 (the ply's lowest atom)."""
+    return np.clip(np.floor((np.asarray(y) - y0) / height + 0.5).astype(int), 0, count - 1)
+
+
+def row_sums(positions, pairs, types, laws, eps, matrix, broken, lo_edge, width, count, rows,
+             period=None):
+    """Per row and bin (rows = (y0, height, count)): the span strain, the free shrinkage and the
+    cover of the horizontal matrix springs (intact and broken), as the compute sums them."""
+    springs = np.isin(types, list(matrix) + list(broken))
+    pairs, types = pairs[springs], types[springs]
+    delta, lo, hi = spans(positions, pairs, period)
+    horizontal = np.abs(delta[:, 1]) < np.abs(delta[:, 0])
+    lo, hi, types = lo[horizontal], hi[horizontal], types[horizontal]
+    y = positions[np.sort(pairs, axis=1)[horizontal, 0], 1] + 0.5 * delta[horizontal, 1]
+    row = row_of(y, *rows)
+    r0, _, free = _per_spring(laws, types, matrix, broken, eps)
+    dx = hi - lo
+    sums = [binned(lo_edge, width, count, lo, hi, v, row, rows[2], period)
+            for v in ((dx - r0) / dx, free, np.ones(len(dx)))]
+    return tuple(sums)
+
+
+def max_shift(angle, first, last, row_height, width):
+    """The largest shift (bins over the ply's rows) of a cut at `angle` radians from vertical."""
+    if last <= first or not angle > 0:
+        return 0
+    return int(math.floor(math.tan(angle) * (last - first) * row_height / width + 1e-9))
+
+
+def row_shift(shift, row, first, last):
+    """Bins aside that row `row` is read for the cut family `shift` (rounded half up)."""
+    if last <= first:
+        return np.zeros_like(np.asarray(row), dtype=int)
+    return np.floor(shift * (np.asarray(row) - 0.5 * (first + last)) / (last - first)
+                    + 0.5).astype(int)
+
+
+def cut_strain(strain, shrinkage, first, last, shift, periodic=False):
+    """e along the cuts of family `shift` (position at mid-height): rows first..last read
+    row_shift bins aside; 0 where no row has shrinkage."""
+    nbins = strain.shape[1]
+    e, free = np.zeros(nbins), np.zeros(nbins)
+    for row in range(first, last + 1):
+        at = np.arange(nbins) + int(row_shift(shift, row, first, last))
+        if periodic:
+            at %= nbins
+        on = (at >= 0) & (at < nbins)
+        e[on] += strain[row, at[on]]
+        free[on] += shrinkage[row, at[on]]
+    return np.divide(e, free, out=np.zeros(nbins), where=free > 0)
+
+
+def same_crack(a, b, width, nbins, first, last, period_length=None):
+    """Whether cracks a, b = (first bin, last bin, x, shift) are one: their cuts come within one
+    bin plus half their widths of each other in some row."""
+    wide = [(c[1] - c[0]) % nbins + 1 for c in (a, b)]
+    reach = width * (1.0 + 0.5 * (wide[0] + wide[1]))
+    rows = np.arange(first, last + 1)
+    d = a[2] - b[2] + width * (row_shift(a[3], rows, first, last)
+                               - row_shift(b[3], rows, first, last))
+    if period_length:
+        d = d - period_length * np.round(d / period_length)
+    return bool(np.any(np.abs(d) <= reach))
+
+
+def inclined_relief_cracks(strain, shrinkage, load, lo_edge, width, first, last, shifts,
+                           relaxed=0.5, share=0.5, cut=0.5, periodic=False):
+    """The counted cracks (first bin, last bin, x, shift) along vertical cuts (with the load's
+    cut criterion) and inclined ones (the strain alone), taken vertical first, then by growing
+    inclination (the lower shift first, along x within a family), a crack already taken along
+    another cut left out; sorted by x."""
+    nbins = strain.shape[1]
+    centres = lo_edge + (np.arange(nbins) + 0.5) * width
+    length = nbins * width if periodic else None
+
+    def found(e, n, shift):
+        ranges, _, counted = relief_cracks(e, width, relaxed, share, periodic=periodic, load=n,
+                                           cut=cut)
+        out = []
+        for (a, b), is_crack in zip(ranges, counted):
+            if not is_crack:
+                continue
+            bins = np.arange(a, b + 1) if a <= b else np.r_[a:nbins, 0:b + 1]
+            x = np.where(bins < a, centres[bins] + nbins * width, centres[bins])
+            centre = float(np.sum(e[bins] * x) / np.sum(e[bins]))
+            if periodic and centre >= lo_edge + nbins * width:
+                centre -= nbins * width
+            out.append((int(a), int(b), centre, shift))
+        return out
+
+    candidates = []
+    for shift in range(-shifts, shifts + 1):
+        e = cut_strain(strain, shrinkage, first, last, shift, periodic)
+        candidates += found(e, load if shift == 0 else np.zeros(nbins), shift)
+    candidates.sort(key=lambda c: (abs(c[3]), c[3], c[2]))
+    cracks = []
+    for c in candidates:
+        if not any(same_crack(o, c, width, nbins, first, last, length) for o in cracks):
+            cracks.append(c)
+    return sorted(cracks, key=lambda c: c[2])
 
 
 def _per_spring(laws, types, matrix, broken, eps):
@@ -165,9 +295,10 @@ def relief_cracks(e, width, relaxed=0.5, share=0.5, periodic=False, load=None, c
 
 
 def read_profile(path):
-    """{step: array of rows (x, load fraction, load, strain, crack flag)} of the deck's profile
-    file (fix ave/time mode vector of compute crack/cluster's array). A resumed run appends to
-    it and repeats the steps after its restart file: the last block of a step is kept."""
+    """{step: array of rows (x, load fraction, load, strain, crack number, incline)} of the
+    deck's profile file (fix ave/time mode vector of compute crack/cluster's array; files
+    written before the inclined cuts have 5 columns). A resumed run appends to it and repeats
+    the steps after its restart file: the last block of a step is kept."""
     from . import InputError, read_lines
     blocks, lines, k = {}, [line.split() for line in read_lines(path)
                             if line.strip() and not line.startswith("#")], 0
@@ -178,7 +309,7 @@ def read_profile(path):
         except (IndexError, ValueError):
             raise InputError(f"{path}: not a fix ave/time vector file at its block {len(blocks) + 1}"
                              ) from None
-        if block.shape != (rows, 5):
+        if block.shape not in ((rows, 5), (rows, 6)):
             break    # the last block of a killed run, cut short
         blocks[step] = block
         k += 1 + rows

@@ -142,8 +142,11 @@ RELIEF = ("red", "segmentation cracks by relief (the count): {cracks}")
 
 
 def relief_bands(profile_path, step):
-    """(x from, x to) of each opening counted as a segmentation crack at `step` in the deck's
-    profile file (bins flagged in column 5), widened to whole bins."""
+    """(x from, x to, x per unit height, crack number) of each run of bins of one segmentation
+    crack by relief at `step` in the deck's profile file (column 5: its number, or a flag in a
+    file of 5 columns; column 6: the incline of the cut it was counted along), widened to whole
+    bins; x from and to are at the ply's mid-height. A crack across the ends of a periodic ply
+    is two runs of one number."""
     from . import ply_load
     profiles = ply_load.read_profile(profile_path)
     if step not in profiles:
@@ -151,9 +154,21 @@ def relief_bands(profile_path, step):
                          f"{', '.join(map(str, list(profiles)[:12]))})")
     rows = profiles[step]
     width = rows[1, 0] - rows[0, 0] if len(rows) > 1 else 1.0
-    flagged = np.concatenate([[0], rows[:, 4] > 0, [0]]).astype(int)
-    starts, ends = np.flatnonzero(np.diff(flagged) == 1), np.flatnonzero(np.diff(flagged) == -1)
-    return [(rows[a, 0] - 0.5 * width, rows[b - 1, 0] + 0.5 * width) for a, b in zip(starts, ends)]
+    number = rows[:, 4]
+    if rows.shape[1] == 5:    # flags: each run is a crack
+        number = np.cumsum(np.diff(np.concatenate([[0.0], number > 0]).astype(int)) == 1) * (
+            number > 0)
+    slope = rows[:, 5] if rows.shape[1] > 5 else np.zeros(len(rows))
+    bands, start = [], None
+    for b in range(len(rows) + 1):
+        here = number[b] if b < len(rows) else 0.0
+        if start is not None and here != number[start]:
+            bands.append((rows[start, 0] - 0.5 * width, rows[b - 1, 0] + 0.5 * width,
+                          float(slope[start]), int(number[start])))
+            start = None
+        if start is None and here > 0:
+            start = b
+    return bands
 
 
 def strain_at(log, step):
@@ -216,10 +231,14 @@ def render_cracks(atom_dump, crack_dump, bond_dump, png, step=None, strips=None,
                                 strip_height / height])
         low = xlo + k * strip_width
         ply_y = atom["y"][fibre]
-        for a, b in bands:
-            axes.axvspan(a, b, ymin=0.0, ymax=1.0, color=RELIEF[0], alpha=0.18, lw=0)
-            axes.plot([0.5 * (a + b)], [ply_y.max() + 0.6 * spacing], marker="v",
-                      color=RELIEF[0], ms=5)
+        middle = 0.5 * (ply_y.min() + ply_y.max())
+        for a, b, slope, _ in bands:
+            # the band along the cut the crack was counted on, from interface to interface
+            ys = np.array([ylo, ylo, yhi, yhi])
+            xs = np.array([a, b, b, a]) + slope * (ys - middle)
+            axes.fill(xs, ys, color=RELIEF[0], alpha=0.18, lw=0)
+            axes.plot([0.5 * (a + b) + slope * (ply_y.max() - middle)],
+                      [ply_y.max() + 0.6 * spacing], marker="v", color=RELIEF[0], ms=5)
         axes.scatter(atom["x"][fibre], atom["y"][fibre], s=dot_size, c="0.82", linewidths=0)
         axes.scatter(atom["x"][beam], atom["y"][beam], s=dot_size, c="0.45", linewidths=0)
         for kind, (colour, _) in KINDS.items():
@@ -237,9 +256,10 @@ def render_cracks(atom_dump, crack_dump, bond_dump, png, step=None, strips=None,
     handles = [Line2D([], [], color=colour, linewidth=2.5, label=legend_text(text, *counts[k]))
                for k, (colour, text) in reversed(KINDS.items())]
     if profile:
-        counts["relief"] = (0, len(bands))
+        cracks = len({n for *_, n in bands})
+        counts["relief"] = (0, cracks)
         handles.insert(0, Line2D([], [], color=RELIEF[0], marker="v", linewidth=6, alpha=0.4,
-                                 label=RELIEF[1].format(cracks=len(bands))))
+                                 label=RELIEF[1].format(cracks=cracks)))
     handles += [Line2D([], [], color=c, marker="o", linestyle="", label=text)
                 for c, text in (("0.82", "fibres of the ply"), ("0.45", "rigid beams"))]
     strain = strain_at(log, timestep) if log else None

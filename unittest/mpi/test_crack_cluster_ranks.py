@@ -34,12 +34,12 @@ comm_modify cutoff 3.0
 compute cc ply crack/cluster {options}
 thermo_style custom step c_cc[*]
 thermo_modify format float %.17g
-# c_cc[*] in a dump local would expand to the global array's 5 columns (LAMMPS prefers it)
+# c_cc[*] in a dump local would expand to the global array's 6 columns (LAMMPS prefers it)
 dump dl all local 1 local.dump c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] c_cc[6] c_cc[7] c_cc[8]
 dump_modify dl format float %.17g
 dump da all custom 1 atoms.dump id c_cc
 dump_modify da format float %.17g
-fix profile all ave/time 1 1 1 c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] mode vector &
+fix profile all ave/time 1 1 1 c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] c_cc[6] mode vector &
   file profile.txt format " %.17g"
 run 0
 """

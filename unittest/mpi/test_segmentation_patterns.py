@@ -39,10 +39,14 @@ comm_modify cutoff 3.0
 compute cc ply crack/cluster interface 2 3 top gtop bottom gbottom left gleft right gright
 compute strict ply crack/cluster interface 2 3 top gtop bottom gbottom left gleft right gright &
   segmentation cluster
-thermo_style custom step c_cc[*] c_strict[6]
+compute vertical ply crack/cluster interface 2 3 top gtop bottom gbottom left gleft right gright &
+  incline 0
+thermo_style custom step c_cc[*] c_strict[6] c_vertical[6]
 thermo_modify format float %.17g
-fix profile all ave/time 1 1 1 c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] mode vector &
+fix profile all ave/time 1 1 1 c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] c_cc[6] mode vector &
   file profile.txt format " %.17g"
+fix profile_vertical all ave/time 1 1 1 c_vertical[1] c_vertical[2] c_vertical[3] c_vertical[4] &
+  c_vertical[5] c_vertical[6] mode vector file profile_vertical.txt format " %.17g"
 dump da all custom 1 atoms.dump id type x y
 dump_modify da format float %.17g
 compute bonds all property/local batom1 batom2 btype
@@ -131,6 +135,28 @@ def patterns():
     lat.break_line(XC - 0.25 * THICKNESS)
     lat.break_line(XC + 0.25 * THICKNESS)
     out["two through-cracks half a thickness apart"] = (lat, 2)
+    # inclined cracks, counted (by the default, cuts up to 60 degrees; by vertical cuts alone,
+    # incline 0): along inclined cuts each is one crack however many cut families see it
+    # (same_crack). A single one, or a V, is smeared over the vertical cuts' bins, where the
+    # other rows have relaxed: no vertical cut sees it.
+    incline = math.tan(math.radians(40.0))
+    lat = Lattice(NX, NY)
+    lat.break_line(XC - 0.5 * incline * THICKNESS, slope=incline)
+    out["a through-crack 40 degrees from the vertical"] = (lat, (1, 0))
+    lat = Lattice(NX, NY)
+    lat.break_line(XC - 0.5 * incline * THICKNESS - 0.25 * THICKNESS, slope=incline)
+    lat.break_line(XC - 0.5 * incline * THICKNESS + 0.25 * THICKNESS, slope=incline)
+    # they overlap along x inside the ply (each spans 0.84 t): one opening to the vertical cuts,
+    # which are taken first, and so one crack; the sliver between them carries nothing
+    out["two parallel inclined cracks half a thickness apart"] = (lat, 1)
+    lat = Lattice(NX, NY)
+    lat.break_line(XC, slope=0.5)
+    lat.break_line(XC, slope=-0.5)
+    out["a V of two inclined cracks from the bottom interface"] = (lat, (1, 0))
+    lat = Lattice(NX, NY)
+    lat.break_line(XC - 0.25 * THICKNESS, slope=0.5)
+    lat.break_line(XC + 0.25 * THICKNESS, slope=-0.5)
+    out["an X of two inclined cracks crossing at mid-thickness"] = (lat, 1)
     lat = Lattice(NX, NY)
     lat.break_line(XC, ymax=0.5 * THICKNESS)
     out["a crack through half the thickness"] = (lat, 0)
@@ -157,7 +183,8 @@ def run(workdir, lat, nprocs=1, grid="* * 1", data=None):
     lines = log.splitlines()
     header = max(n for n, line in enumerate(lines) if line.split()[:1] == ["Step"])
     values = [float(v) for v in lines[header + 1].split()[1:]]
-    return values, read_profile(workdir / "profile.txt")
+    return values, read_profile(workdir / "profile.txt"), read_profile(workdir /
+                                                                        "profile_vertical.txt")
 
 
 def read_profile(path):
@@ -165,7 +192,7 @@ def read_profile(path):
     return list(ply_load.read_profile(path).values())[-1].tolist()
 
 
-def reference(workdir, lat):
+def reference(workdir, lat, incline=60.0):
     """The reference's analysis of the relaxed positions (atom dump) and bond types."""
     workdir = pathlib.Path(workdir)
     _, _, data = ref.dump.snapshot_at(workdir / "atoms.dump")
@@ -177,7 +204,7 @@ def reference(workdir, lat):
     rest = {t: RCORE + (R0 - RCORE) * (1.0 - EPS) for t in BROKEN}
     return ref.analyse(atoms, bonds, ply=lat.ply, sides=lat.sides, matrix={MATRIX},
                        interface={INTERFACE, SIDE_INTERFACE}, broken_of=BROKEN, rest_length=rest,
-                       laws=laws, eps=EPS, box=lat.box()[0])
+                       laws=laws, eps=EPS, box=lat.box()[0], incline=incline)
 
 
 def close(a, b, tol=1e-9):
@@ -187,20 +214,25 @@ def close(a, b, tol=1e-9):
 def test_hand_made_patterns_have_their_counts():
     nseg, load = ref.VECTOR.index("nseg"), ref.VECTOR.index("load")
     for name, (lat, want) in patterns().items():
+        want_inclined, want_vertical = want if isinstance(want, tuple) else (want, want)
         folder = name.replace(" ", "_").replace(",", "").replace("%", "pc")
-        values, profile = run(folder, lat)
-        check(values[nseg] == want, f"{name}: {values[nseg]:g} segmentation cracks by relief "
-              f"(want {want}); cluster rule (span inside) {values[-1]:g}, load "
+        values, profile, vertical = run(folder, lat)
+        check(values[nseg] == want_inclined, f"{name}: {values[nseg]:g} segmentation cracks by "
+              f"relief (want {want_inclined}); cluster rule (span inside) {values[-2]:g}, load "
               f"{values[load]:.4f}")
-        expected = reference(folder, lat)
-        v = expected["vector"]
-        check(close(values[load], v["load"], 1e-7) and values[nseg] == v["nseg"],
-              f"{name}: load {values[load]:.9f} and count equal the reference "
-              f"({v['load']:.9f}, {v['nseg']})")
-        same = all(all(close(a, b, 1e-6) for a, b in zip(g, w))
-                   for g, w in zip(profile, expected["array"]))
-        check(same and len(profile) == len(expected["array"]),
-              f"{name}: the profile ({len(profile)} bins) equals the reference")
+        check(values[-1] == want_vertical, f"{name}: {values[-1]:g} along vertical cuts alone "
+              f"(incline 0; want {want_vertical})")
+        for what, got, incline in (("", profile, 60.0), (" (incline 0)", vertical, 0.0)):
+            expected = reference(folder, lat, incline)
+            v = expected["vector"]
+            count = values[nseg] if incline else values[-1]
+            check(close(values[load], v["load"], 1e-7) and count == v["nseg"],
+                  f"{name}{what}: load {values[load]:.9f} and count equal the reference "
+                  f"({v['load']:.9f}, {v['nseg']})")
+            same = all(all(close(a, b, 1e-6) for a, b in zip(g, w))
+                       for g, w in zip(got, expected["array"]))
+            check(same and len(got) == len(expected["array"]),
+                  f"{name}{what}: the profile ({len(got)} bins) equals the reference")
         if name == "undamaged":
             # the side bars hold the height of the ply's end columns (their atoms keep the
             # lattice's row distance), and through the rigid top bar the whole ply stays a little
@@ -252,10 +284,13 @@ def test_same_bits_at_1_2_4_ranks():
         exact = ["nbonds", "nbroken", "ncracks", "nseg", "nseg_relief", "nseg_cluster", "load",
                  "relieved", "pieces", "segments"]
         differ = [k for k in exact if got[0][ref.VECTOR.index(k)] != first[0][ref.VECTOR.index(k)]]
+        if got[0][-1] != first[0][-1]:
+            differ.append("the count along vertical cuts")
         check(not differ, f"{nprocs} ranks ({grid}): counts, load and relieved fraction have the "
               f"same bits ({', '.join(differ) or 'all equal'})")
-        same = len(got[1]) == len(first[1]) and all(
-            all(a == b or (math.isnan(a) and math.isnan(b)) for a, b in zip(g, w))
-            for g, w in zip(got[1], first[1]))
-        check(same, f"{nprocs} ranks ({grid}): the profile has the same bits")
+        for k, what in ((1, "the profile"), (2, "the profile along vertical cuts")):
+            same = len(got[k]) == len(first[k]) and all(
+                all(a == b or (math.isnan(a) and math.isnan(b)) for a, b in zip(g, w))
+                for g, w in zip(got[k], first[k]))
+            check(same, f"{nprocs} ranks ({grid}): {what} has the same bits")
     assert not failures, "\n".join(failures)
