@@ -354,6 +354,25 @@ inline std::vector<double> cut_strain(const std::vector<double> &strain,
   return e;
 }
 
+// Whether ply lies beside an opening along its cut in every row (the bin before its first and
+// after its last, read row_shift bins aside): an inclined cut that leaves the ply beside an
+// opening reads the ply's end, which comes loose, not a crack in it (the vertical cuts' rule:
+// an empty stretch beside an opening). A periodic ply has no ends.
+inline bool inside_the_ply(const Opening &o, const std::vector<double> &shrinkage,
+                           const Bins &bins, int first, int last)
+{
+  if (bins.periodic) return true;
+  for (int row = first; row <= last; ++row) {
+    const int aside = row_shift(o.shift, row, first, last);
+    const int before = o.first + aside - 1, after = o.last + aside + 1;
+    if (before < 0 || after >= bins.count) return false;
+    if (!(shrinkage[(std::size_t) row * bins.count + before] > 0.0) ||
+        !(shrinkage[(std::size_t) row * bins.count + after] > 0.0))
+      return false;
+  }
+  return true;
+}
+
 // How many bins an opening covers (on a periodic line it may wrap).
 inline int bins_wide(const Opening &o, const Bins &bins)
 {
@@ -395,7 +414,8 @@ inline std::vector<Opening> inclined_relief_cracks(const std::vector<double> &st
     const auto e = cut_strain(strain, shrinkage, bins.count, first, last, shift, bins.periodic);
     for (Opening c : relief_cracks(e, shift == 0 ? n : unloaded, bins, thresholds)) {
       c.shift = shift;
-      candidates.push_back(c);
+      if (shift == 0 || inside_the_ply(c, shrinkage, bins, first, last))
+        candidates.push_back(c);
     }
   }
   const auto less_inclined = [](const Opening &a, const Opening &b) {

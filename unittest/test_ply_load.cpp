@@ -297,3 +297,22 @@ TEST(PlyLoadInclined, ACrackSeenAlongSeveralCutsIsOneCrack)
   Opening c{25, 25, 0.0, 25.5, 0.0, 0};    // 10 bins aside, never nearer than 6
   EXPECT_FALSE(same_crack(a, c, bins, 0, 8));
 }
+
+TEST(PlyLoadInclined, AnInclinedCutThatLeavesThePlyReadsItsEnd)
+{
+  // the same crack against the ply's left end: in row 0 it opens at bin 0, nothing beside it
+  DiagonalCrack crack(7.5);
+  std::fill(crack.strain.begin(), crack.strain.end(), -1.0);
+  for (int j = 0; j < DiagonalCrack::rows; ++j) crack.strain[j * DiagonalCrack::nbins + j] = 7.5;
+  const Bins bins = Bins::over(0.0, 30.0, 1.0, false);
+  const std::vector<double> n(30, 0.0);
+  EXPECT_TRUE(inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 12, Relief())
+                  .empty());
+  // one bin further in, ply lies beside it in every row: a crack
+  std::fill(crack.strain.begin(), crack.strain.end(), -1.0);
+  for (int j = 0; j < DiagonalCrack::rows; ++j)
+    crack.strain[j * DiagonalCrack::nbins + 1 + j] = 7.5;
+  EXPECT_EQ(inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 12, Relief())
+                .size(),
+            1u);
+}

@@ -183,10 +183,23 @@ def inclined_relief_cracks(strain, shrinkage, load, lo_edge, width, first, last,
             out.append((int(a), int(b), centre, shift))
         return out
 
+    def inside_the_ply(c):
+        """Ply beside the opening along its cut in every row (else the cut reads the ply's
+        end coming loose); a periodic ply has no ends."""
+        if periodic:
+            return True
+        rows = np.arange(first, last + 1)
+        aside = row_shift(c[3], rows, first, last)
+        before, after = c[0] + aside - 1, c[1] + aside + 1
+        if before.min() < 0 or after.max() >= nbins:
+            return False
+        return bool(np.all(shrinkage[rows, before] > 0) and np.all(shrinkage[rows, after] > 0))
+
     candidates = []
     for shift in range(-shifts, shifts + 1):
         e = cut_strain(strain, shrinkage, first, last, shift, periodic)
-        candidates += found(e, load if shift == 0 else np.zeros(nbins), shift)
+        candidates += [c for c in found(e, load if shift == 0 else np.zeros(nbins), shift)
+                       if shift == 0 or inside_the_ply(c)]
     candidates.sort(key=lambda c: (abs(c[3]), c[3], c[2]))
     cracks = []
     for c in candidates:
