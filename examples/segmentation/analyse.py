@@ -256,7 +256,7 @@ def plot_measures(results, path):
                 axes.set_xlabel("ε^m / ε_c")
             if c == 0:
                 axes.set_ylabel("N_seg · t / l")
-    grid[0, 0].set_ylim(0, 1.6)
+    grid[0, 0].set_ylim(0, 2.6)
     handles, labels = grid[1, 1].get_legend_handles_labels()
     figure.legend(handles + [plt.Line2D([], [], color="k", ls="--", lw=0.8)],
                   labels + ["experiment: 0.68 (a lower bound)"], loc="lower center", ncol=3,
