@@ -45,6 +45,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -338,17 +339,23 @@ inline std::vector<double> cut_strain(const std::vector<double> &strain,
                                       int last, int shift, bool periodic)
 {
   std::vector<double> e(nbins, 0.0), free(nbins, 0.0);
-  for (int row = first; row <= last; ++row) {
-    const int aside = row_shift(shift, row, first, last);
-    for (int b = 0; b < nbins; ++b) {
-      int at = b + aside;
-      if (periodic)
-        at = ((at % nbins) + nbins) % nbins;
-      else if (at < 0 || at >= nbins)
-        continue;
-      e[b] += strain[(std::size_t) row * nbins + at];
-      free[b] += shrinkage[(std::size_t) row * nbins + at];
+  // row `row` read from bin b + aside, for the bins [from, to) whose reading lies on the line
+  const auto add_row = [&](int row, int aside, int from, int to) {
+    const std::ptrdiff_t start = (std::ptrdiff_t) row * nbins + aside;
+    for (int b = from; b < to; ++b) {
+      e[b] += strain[start + b];
+      free[b] += shrinkage[start + b];
     }
+  };
+  for (int row = first; row <= last; ++row) {
+    int aside = row_shift(shift, row, first, last);
+    if (!periodic) {
+      add_row(row, aside, std::max(0, -aside), std::min(nbins, nbins - aside));
+      continue;
+    }
+    aside = ((aside % nbins) + nbins) % nbins;
+    add_row(row, aside, 0, nbins - aside);        // read at b + aside
+    add_row(row, aside - nbins, nbins - aside, nbins);    // read past the end: wrapped
   }
   for (int b = 0; b < nbins; ++b) e[b] = free[b] > 0.0 ? e[b] / free[b] : 0.0;
   return e;
@@ -385,6 +392,12 @@ inline int bins_wide(const Opening &o, const Bins &bins)
 inline bool same_crack(const Opening &a, const Opening &b, const Bins &bins, int first, int last)
 {
   const double reach = bins.width * (1.0 + 0.5 * (bins_wide(a, bins) + bins_wide(b, bins)));
+  // no row moves a cut by more than |shift| / 2 + 1/2 bins: cuts further apart at mid-height
+  // than that, both ways, plus the reach never meet
+  double apart = a.x - b.x;
+  if (bins.periodic) apart -= bins.length() * std::nearbyint(apart / bins.length());
+  const double most = bins.width * (0.5 * (std::abs(a.shift) + std::abs(b.shift)) + 1.0);
+  if (std::fabs(apart) > reach + most) return false;
   for (int row = first; row <= last; ++row) {
     double d = a.x - b.x +
         bins.width * (row_shift(a.shift, row, first, last) - row_shift(b.shift, row, first, last));
