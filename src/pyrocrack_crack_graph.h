@@ -497,19 +497,6 @@ inline double PieceFinder::memory_usage() const
       bytes_of(piece_of_root) + local.memory_usage();
 }
 
-// One-off forms of the PieceFinder calls.
-inline LocalPieces find_pieces(const LocalLattice &lat)
-{
-  return PieceFinder().crack_pieces(lat);
-}
-
-inline LocalPieces find_network_pieces(const LocalLattice &lat, const std::vector<char> &intact,
-                                       const std::vector<char> &member, const std::vector<Key> &tag,
-                                       const std::vector<unsigned> &vertex_sides)
-{
-  return PieceFinder().network_pieces(lat, intact, member, tag, vertex_sides);
-}
-
 }    // namespace pyrocrack::crack
 
 #endif

@@ -58,11 +58,6 @@ inline double weibull_quantile(double u, double f0, double m)
   return f0 * std::pow(-std::log1p(-u), 1.0 / m);
 }
 
-inline double weibull_cdf(double f, double f0, double m)
-{
-  return f <= 0.0 ? 0.0 : -std::expm1(-std::pow(f / f0, m));
-}
-
 inline double spring_threshold(std::uint64_t seed, int type, std::int64_t tag_a,
                                std::int64_t tag_b, double f0, double m)
 {
@@ -85,12 +80,6 @@ constexpr double spring_tension(double k, double r, double l0)
 constexpr double contact_tension(double kc, double r, double d)
 {
   return r < d ? -kc * (d - r) : 0.0;
-}
-
-// Fibre radius from lattice spacing and fibre volume fraction (paper, Eq. Kantenlange).
-inline double fibre_radius(double spacing, double volume_fraction)
-{
-  return spacing * std::sqrt(volume_fraction * std::sqrt(3.0)) / std::sqrt(2.0 * M_PI);
 }
 
 }    // namespace pyrocrack

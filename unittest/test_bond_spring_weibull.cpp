@@ -2,6 +2,7 @@
 // formulas and fix numdiff, the Weibull law on a lattice, breaking at the threshold, fix adapt,
 // newton_bond, restart and data round trips, and the error messages.
 #include "lammps_test.h"
+#include "weibull_law.h"
 
 #include "atom.h"
 #include "bond.h"
@@ -331,7 +332,7 @@ TEST_F(BondSpringWeibullTest, LatticeThresholdsFollowWeibullLaw)
   double ks = 0.0;
   const double n = (double) fd.size();
   for (size_t i = 0; i < fd.size(); i++) {
-    const double cdf = pyrocrack::weibull_cdf(fd[i], 1.5, 4.0);
+    const double cdf = pyrocrack_test::weibull_cdf(fd[i], 1.5, 4.0);
     ks = std::max({ks, cdf - i / n, (i + 1) / n - cdf});
   }
   EXPECT_LT(ks, 1.628 / std::sqrt(n));
@@ -345,7 +346,7 @@ TEST_F(BondSpringWeibullTest, BrokenFractionOfUniformlyStrainedLattice)
   lattice(20, 12, fmt::format("spring {} {} {} 1.0 0.4 broken 2 eps {}", k, f0, m, eps));
   commands("compute count all count/type bond\nrun 1");
   const double tension = k * 0.6 * eps;
-  const double p = pyrocrack::weibull_cdf(tension, f0, m);
+  const double p = pyrocrack_test::weibull_cdf(tension, f0, m);
   const auto types = bond_types();
   double nbroken = 0;
   for (const auto &[key, type] : types) nbroken += (type == 2);

@@ -74,7 +74,7 @@ int count_cracks(const std::vector<int> &label)
   return (int) roots.size();
 }
 
-// find_pieces on one rank that owns the whole lattice: the rules as the compute runs them.
+// PieceFinder::crack_pieces on one rank that owns the whole lattice: the rules as the compute runs them.
 // span_reach: springs with an atom in the bottom or top row are left out, reaching them spans.
 struct Found {
   int cracks = 0, segmentation = 0;
@@ -109,7 +109,8 @@ Found whole_lattice_pieces(const Lattice &lat, const std::vector<int> &broken, b
     }
   }
   Found found;
-  for (const auto &piece : find_pieces(whole).pieces) {
+  PieceFinder finder;
+  for (const auto &piece : finder.crack_pieces(whole).pieces) {
     ++found.cracks;
     if (is_segmentation(piece.sides)) ++found.segmentation;
   }
@@ -408,7 +409,7 @@ TEST(CrackGraph, PiecesOnSubdomainsMergeToTheSerialCracks)
         part.xmid.push_back(0.5 * (lat.x(a) + lat.x(b)));
         part.sides.push_back(0u);
       }
-      const auto found = find_pieces(part);
+      const auto found = PieceFinder().crack_pieces(part);
       for (std::size_t p = 0; p < found.pieces.size(); ++p) {
         all_pieces.push_back(found.pieces[p]);
         if (found.crosses[p]) crossing.push_back(found.pieces[p]);

@@ -1,5 +1,6 @@
 // LAMMPS-free tests of the threshold hash, the Weibull law and the rest-length law.
 #include "pyrocrack_weibull.h"
+#include "weibull_law.h"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <vector>
 
 using namespace pyrocrack;
+using pyrocrack_test::weibull_cdf;
 
 namespace {
 
@@ -92,18 +94,9 @@ TEST(WeibullLaw, LatticeThresholdsFollowTheLaw)
 
 TEST(RestLength, PaperFormula)
 {
-  const double s = 1.0, rf = fibre_radius(s, 0.6);
+  const double s = 1.0, rf = 0.4067;    // the flagship's fibre radius (v_f = 0.6)
   EXPECT_DOUBLE_EQ(rest_length(s, 2 * rf, 0.0), s);
   EXPECT_DOUBLE_EQ(rest_length(s, 2 * rf, 1.0), 2 * rf);
   EXPECT_DOUBLE_EQ(rest_length(s, 2 * rf, 0.25), 2 * rf + 0.75 * (s - 2 * rf));
   EXPECT_GT(rest_length(s, 2 * rf, -0.1), s);    // negative strain expands
-}
-
-TEST(RestLength, FibreRadiusAtDensestPacking)
-{
-  // v_f,max = pi / (2 sqrt 3): the fibres touch, 2 r_f = s
-  EXPECT_NEAR(2.0 * fibre_radius(1.0, M_PI / (2.0 * std::sqrt(3.0))), 1.0, 1e-15);
-  // fibre area over the area per node of the triangular lattice is v_f
-  const double rf = fibre_radius(2.0, 0.6);
-  EXPECT_NEAR(M_PI * rf * rf / (std::sqrt(3.0) / 2.0 * 4.0), 0.6, 1e-14);
 }
