@@ -48,10 +48,7 @@ def cmd_ensemble(args):
 def cmd_average(args):
     tables = curves.load_ensemble(args.out, [args.x] + args.y)
     results = [curves.ensemble_average(tables, args.x, y) for y in args.y]
-    print(" ".join([args.x] + [f"{y} {y}_stderr" for y in args.y]))
-    for i, xv in enumerate(results[0][0]):
-        print(" ".join([f"{xv:.8g}"] + [f"{m[i]:.8g} {e[i]:.8g}" for _, m, e in results]))
-    if args.png:
+    if args.png:    # first: a reader of the table that stops early (| head) must not lose it
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
@@ -63,6 +60,9 @@ def cmd_average(args):
         axes.legend()
         figure.tight_layout()
         figure.savefig(args.png, dpi=150)
+    print(" ".join([args.x] + [f"{y} {y}_stderr" for y in args.y]))
+    for i, xv in enumerate(results[0][0]):
+        print(" ".join([f"{xv:.8g}"] + [f"{m[i]:.8g} {e[i]:.8g}" for _, m, e in results]))
     return 0
 
 
@@ -269,6 +269,11 @@ def main(argv=None):
         parser.error(f"unrecognized arguments: {' '.join(extra)}")
     try:
         return args.func(args)
+    except BrokenPipeError:
+        # the reader of the output stopped (| head): what it read is what it wanted; stdout to
+        # /dev/null so that the interpreter's last flush does not fail again
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
     except (InputError, OSError) as error:
         print(f"pyrocrack {args.command}: {error}", file=sys.stderr)
         return 1

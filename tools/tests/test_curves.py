@@ -156,10 +156,14 @@ def test_decreasing_abscissa_is_refused(tmp_path):
     (["{m2}", "{m2}", "--label", "a", "--y", "broken/bonds", "--csv", "{tmp}/a.csv"],
      "1 --label for 2 ensemble folders"),
     (["{m2}", "--y", "broken/bonds"], "nothing to write"),
+    # issue 20, item 13: a binary table ended in a UnicodeDecodeError traceback
+    (["{m2}", "--x", "eps", "--y", "broken/bonds", "--png", "{tmp}/a.png",
+      "--temperature", "{m2}/seed-1/log.lammps.bin"], "log.lammps.bin: not a text file"),
 ])
 def test_errors_are_one_line(two_ensembles, tmp_path, capsys, arguments, message):
     empty = tmp_path / "empty"
     empty.mkdir()
+    (two_ensembles[0] / "seed-1" / "log.lammps.bin").write_bytes(bytes(range(128, 256)))
     names = {"tmp": empty, "m2": two_ensembles[0]}
     assert cli.main(["curves"] + [a.format(**names) for a in arguments]) == 1
     error = capsys.readouterr().err
@@ -191,3 +195,26 @@ def test_flagship_deck_ensemble(lmp, tmp_path):
     assert float(rows[-1]["broken/bonds"]) == pytest.approx(np.mean(final))
     assert float(rows[-1]["broken/bonds_stderr"]) == pytest.approx(abs(final[0] - final[1]) / 2)
     assert png.stat().st_size > 10000
+
+
+def test_a_reader_that_stops_early_loses_nothing(tmp_path):
+    """issue 20, item 13: `average --png a.png | head` left no PNG and `thermo LOG | head`
+    printed "[Errno 32] Broken pipe"; both now end quietly with their files written. The
+    output is larger than a pipe holds, so that head closes it while the command writes."""
+    import subprocess
+    import sys
+    tools = pathlib.Path(__file__).resolve().parents[1]
+    x = np.linspace(0.0, 6.0, 30000)
+    for seed in (1, 2):
+        sample(tmp_path / "big", seed, x, x * seed)
+    png = tmp_path / "a.png"
+    for arguments in (["average", str(tmp_path / "big"), "--x", "eps/eps_c", "--y",
+                       "broken/bonds", "--png", str(png)],
+                      ["thermo", str(tmp_path / "big" / "seed-1" / "log.lammps")]):
+        pipeline = subprocess.run(
+            f"{sys.executable} -m pyrocrack {' '.join(arguments)} | head -1", shell=True,
+            cwd=tools, capture_output=True, text=True,
+            env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(tools)})
+        assert pipeline.returncode == 0 and pipeline.stderr == "", pipeline.stderr
+        assert len(pipeline.stdout.splitlines()) == 1
+    assert png.stat().st_size > 0

@@ -512,10 +512,13 @@ def test_cli_writes_the_curves_and_the_figures(tmp_path, capsys):
     (["--curve", "{percent}"], "--strain-percent"),
     (["--curve", "{cooling}"], "must rise"),
     (["--curve", "{shrinkage}"], "no positive misfit"),
+    (["--curve", "{binary}"], "b.bin: not a text file"),    # issue 20, item 13: a traceback
 ])
 def test_cli_errors_are_one_line(tmp_path, capsys, arguments, message):
     files = {"missing": tmp_path / "none.csv", "percent": tmp_path / "p.csv",
-             "cooling": tmp_path / "c.csv", "shrinkage": tmp_path / "s.csv"}
+             "cooling": tmp_path / "c.csv", "shrinkage": tmp_path / "s.csv",
+             "binary": tmp_path / "b.bin"}
+    files["binary"].write_bytes(bytes(range(128, 256)))
     files["percent"].write_text("T,strain\n800,0\n900,1.5\n")
     files["cooling"].write_text("900,0.001\n800,0.002\n")
     files["shrinkage"].write_text("800,0\n900,-0.01\n")
