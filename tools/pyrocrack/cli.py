@@ -160,8 +160,8 @@ def build_parser():
     runs.add_argument("deck", help="LAMMPS input deck (what it must do: docs/tools.md)")
     runs.add_argument("--seeds", default="1-9", help="e.g. 1-9 or 1,5,8 (default 1-9)")
     runs.add_argument("--out", default="runs", help="folder of the samples (default runs)")
-    runs.add_argument("--var", action="append", default=[], metavar="NAME=VALUE",
-                      help="a deck variable (repeatable)")
+    runs.add_argument("--var", action="extend", nargs="+", default=[], metavar="NAME=VALUE",
+                      help="deck variables (--var a=1 b=2, or repeated)")
     runs.add_argument("--np", type=int, default=1, help="MPI ranks per sample (default 1; "
                       "more run under mpirun)")
     runs.add_argument("--lmp", default=os.environ.get("PYROCRACK_LMP", "lmp"),
@@ -175,7 +175,8 @@ def build_parser():
                              "ensemble (mean and standard error)")
     average.add_argument("out", help="the ensemble folder")
     average.add_argument("--x", required=True, help="thermo column of the abscissa")
-    average.add_argument("--y", required=True, action="append", help="column(s) to average")
+    average.add_argument("--y", required=True, action="extend", nargs="+",
+                         help="column(s) to average (--y A B, or repeated)")
     average.add_argument("--png", help="also plot into this PNG file")
     average.set_defaults(func=cmd_average)
 
@@ -240,12 +241,12 @@ def build_parser():
     plot = sub.add_parser("curves", help="figure of thermo curves of several ensembles: mean "
                           "and standard error over the seeds, one panel per quantity")
     plot.add_argument("ensembles", nargs="+", help="ensemble folders (seed-*/log.lammps)")
-    plot.add_argument("--label", action="append", help="legend label of each ensemble, in "
-                      "order (default: the folder names)")
+    plot.add_argument("--label", action="extend", nargs="+", help="legend label of each "
+                      "ensemble, in order (default: the folder names; --label a b, or repeated)")
     plot.add_argument("--x", default="eps/eps_c", help="thermo column of the abscissa "
                       "(default eps/eps_c)")
-    plot.add_argument("--y", required=True, action="append", help="column of a panel "
-                      "(repeatable)")
+    plot.add_argument("--y", required=True, action="extend", nargs="+", help="column of a "
+                      "panel each (--y A B, or repeated)")
     plot.add_argument("--png", help="write the figure to this PNG file")
     plot.add_argument("--csv", help="write the means and standard errors to this CSV file")
     plot.add_argument("--temperature", help="CSV of matrix strain eps and temperature in K: a "

@@ -454,7 +454,7 @@ def command(args):
         where = f"properties at T = {args.temperature:g} K"
     curves = [damage_curve(params, t, outer, temperature, misfit, args.g_mc)
               for outer in outer_choices(args.lam, args.outer_thickness)
-              for t in args.thickness]
+              for t in args.thickness or DEFAULT_THICKNESSES_MM]
     title = (f"MMD analysis (Hashin's stresses, Nairn's energy release rates), {where}\n"
              rf"$G_{{mc}} = G_{{dc}}$ = {args.g_mc or params['G_mc_J_per_m2']:g} J/m², "
              rf"$\varepsilon_c$ = {100 * eps_c:g} % (the paper's 1.0176 read as percent)")
@@ -477,13 +477,15 @@ def register(sub):
     mmd = sub.add_parser("mmd", help="the paper's analytic MMD model: segmentation crack density "
                          "and delamination of the 90° ply (Hashin, Nairn) against strain or "
                          "temperature (docs/mmd.md)")
-    mmd.add_argument("--thickness", type=float, nargs="+", default=list(DEFAULT_THICKNESSES_MM),
-                     metavar="MM", help="90° ply thicknesses t = 2 t1 in mm (default the "
-                     "paper's 0.1 0.2 0.3 0.4 0.5)")
-    mmd.add_argument("--lambda", dest="lam", type=float, nargs="+", metavar="L",
+    # several values: --thickness 0.1 0.2, or the option repeated (argparse extend; a default
+    # list would be extended too, so the defaults are filled in after parsing)
+    mmd.add_argument("--thickness", type=float, nargs="+", action="extend", metavar="MM",
+                     help="90° ply thicknesses t = 2 t1 in mm (default the paper's 0.1 0.2 0.3 "
+                     "0.4 0.5)")
+    mmd.add_argument("--lambda", dest="lam", type=float, nargs="+", action="extend", metavar="L",
                      help="outer-ply ratio t2/t1 (0° ply thickness over the 90° ply's half "
                      "thickness), one curve family each (default 1 when no --outer-thickness)")
-    mmd.add_argument("--outer-thickness", type=float, nargs="+", metavar="MM",
+    mmd.add_argument("--outer-thickness", type=float, nargs="+", action="extend", metavar="MM",
                      help="fixed 0° ply thickness t2 in mm, one curve family each")
     mmd.add_argument("--curve", help="CSV of temperature (K) and misfit strain (the 90° ply's "
                      "shrinkage relative to the 0° plies, a fraction), rows in heating order")
