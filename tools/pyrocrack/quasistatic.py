@@ -857,12 +857,17 @@ def run_command(folder, out=None, atoms=None, springs=None, bonds=None, data=Non
     run's bond dump. Returns the solver."""
     folder = pathlib.Path(folder)
     out = pathlib.Path(out) if out else folder
-    atoms, springs, bonds, data = (pathlib.Path(p) if p else folder / name for p, name in
-                                   ((atoms, ATOM_DUMP), (springs, SPRING_DUMP), (bonds, BOND_DUMP),
-                                    (data, DATA_FILE)))
-    for path in (atoms, springs, bonds, data):
-        if not path.is_file():
+    given = {"--atoms": (atoms, ATOM_DUMP), "--springs": (springs, SPRING_DUMP),
+             "--bonds": (bonds, BOND_DUMP), "--data": (data, DATA_FILE)}
+    for option, (path, name) in given.items():
+        if path is None and not (folder / name).is_file():
+            # a deck other than the flagship names its outputs otherwise
+            raise InputError(f"{folder / name}: no such file (the flagship deck's name for it; "
+                             f"give the run's own with {option})")
+        if path is not None and not pathlib.Path(path).is_file():
             raise InputError(f"{path}: no such file")
+    atoms, springs, bonds, data = (pathlib.Path(p) if p else folder / name
+                                   for p, name in given.values())
     if log is None and ((folder / sample.FIRST_LOG).is_file()):
         log = folder
     schedule, log_steps = read_schedule(log, eps_max, steps)

@@ -310,6 +310,10 @@ def test_command_writes_the_table_breaks_and_dumps_other_tools_read(tmp_path, ca
 
 @pytest.mark.parametrize("damage, message", [
     (lambda f: (f / qs.DATA_FILE).unlink(), "pyrolysis.final.data: no such file"),
+    # issue 20, item 15: on another deck's outputs it named only the file it missed
+    (lambda f: (f / qs.ATOM_DUMP).rename(f / "dump.other.atoms"),
+     "dump.pyrolysis.atoms: no such file (the flagship deck's name for it; give the run's own "
+     "with --atoms)"),
     (lambda f: (f / qs.DATA_FILE).write_text("Atoms\n"), "no Bond Coeffs section"),
     (lambda f: (f / qs.ATOM_DUMP).write_text((f / qs.ATOM_DUMP).read_text()
                                              .replace("id type x y", "id kind x y")),
