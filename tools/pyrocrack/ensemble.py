@@ -20,7 +20,7 @@ import subprocess
 import sys
 import tempfile
 
-from . import InputError, logfile, read_lines, sample
+from . import InputError, logfile, read_lines, read_text, sample
 
 
 class SampleError(Exception):
@@ -228,6 +228,23 @@ def run_sample(lmp, deck, seed, out, variables=None, nprocs=1, version=None,
     return "ran" if resume is None else "resumed"
 
 
+def index_variables(deck):
+    """The names the deck defines with `variable NAME index ...`: the ones `lmp -var NAME VALUE`
+    sets (LAMMPS skips an index variable's line when -var defined it)."""
+    return {m.group(1) for m in re.finditer(r"^\s*variable\s+(\S+)\s+index\b",
+                                             read_text(deck), re.MULTILINE)}
+
+
+def check_variables(deck, variables):
+    """A --var the deck does not define as an index variable would be defined by lmp -var and
+    then never read: LAMMPS says nothing, and the sample would run with the deck's value."""
+    known = index_variables(deck)
+    unknown = sorted(set(variables) - known)
+    if unknown:
+        raise InputError(f"--var {', '.join(unknown)}: not an index variable of {deck} (it has "
+                         f"{' '.join(sorted(known)) or 'none'}); LAMMPS would ignore it")
+
+
 def run_ensemble(lmp, deck, seeds, out, variables=None, nprocs=1, popen=subprocess.Popen,
                  adopt=False, bar_file=None):
     """Run every seed; returns {seed: 'ran', 'resumed', 'skipped', 'refused' or 'failed'}.
@@ -237,6 +254,7 @@ def run_ensemble(lmp, deck, seeds, out, variables=None, nprocs=1, popen=subproce
 
     if not pathlib.Path(deck).is_file():
         raise InputError(f"{deck}: no such deck")
+    check_variables(deck, variables or {})
     version = lammps_version(lmp)
     outcome = {}
     with tqdm(seeds, unit="sample", file=bar_file or sys.stderr, disable=None,

@@ -75,7 +75,7 @@ def run(tmp_path, seeds, runner, variables=None, **options):
 def deck(tmp_path):
     path = tmp_path / "in.deck"
     if not path.exists():
-        path.write_text("run 1000 upto\n")
+        path.write_text("variable m index 4\nvariable seed index 1\nrun 1000 upto\n")
     return path
 
 
@@ -109,10 +109,10 @@ def test_records_skips_and_refuses_other_settings(tmp_path, capsys):
 
     assert run(tmp_path, [1], runner, {"m": 10}) == {1: "refused"}
     assert "-var m 4 -> 10" in capsys.readouterr().err
-    deck(tmp_path).write_text("run 2000 upto\n")
+    deck(tmp_path).write_text("variable m index 4\nvariable seed index 1\nrun 2000 upto\n")
     assert run(tmp_path, [1], runner, {"m": 4}) == {1: "refused"}
     assert "the deck changed" in capsys.readouterr().err
-    deck(tmp_path).write_text("run 1000 upto\n")
+    deck(tmp_path).write_text("variable m index 4\nvariable seed index 1\nrun 1000 upto\n")
     changed = dict(VERSION, plugins={"pyrocrackplugin.so": "cd"})
     assert ensemble.differences(record, ensemble.record_of(deck(tmp_path), 1, {"m": 4}, changed)
                                 ) == ["the package's build changed (pyrocrackplugin.so)"]
@@ -172,6 +172,9 @@ def test_bar_shows_the_running_samples_step_and_strain(tmp_path):
     (["ensemble", "in.none"], "in.none: no such deck"),
     (["ensemble", "{deck}", "--var", "m4"], "--var takes NAME=VALUE, not m4"),
     (["ensemble", "{deck}", "--seeds", "a"], "--seeds a: expected"),
+    # issue 20, item 7: a misspelled variable ran the deck's default
+    (["ensemble", "{deck}", "--var", "mm=2"],
+     "--var mm: not an index variable of"),
 ])
 def test_command_line_mistakes_are_one_line(tmp_path, capsys, command, message):
     assert cli.main([c.format(deck=deck(tmp_path)) for c in command]) == 1
