@@ -173,11 +173,11 @@ def test_bar_shows_the_running_samples_step_and_strain(tmp_path):
     (["ensemble", "{deck}", "--var", "m4"], "--var takes NAME=VALUE, not m4"),
     (["ensemble", "{deck}", "--seeds", "a"], "--seeds a: expected"),
     # issue 20, item 7: a misspelled variable ran the deck's default
-    (["ensemble", "{deck}", "--var", "mm=2"],
+    (["ensemble", "{deck}", "--var", "mm=2", "--out", "{out}"],
      "--var mm: not an index variable of"),
 ])
 def test_command_line_mistakes_are_one_line(tmp_path, capsys, command, message):
-    assert cli.main([c.format(deck=deck(tmp_path)) for c in command]) == 1
+    assert cli.main([c.format(deck=deck(tmp_path), out=tmp_path / "runs") for c in command]) == 1
     error = capsys.readouterr().err
     assert message in error and error.count("\n") == 1
 
