@@ -24,3 +24,27 @@ def read_lines(path):
 def read_table_lines(path):
     """The lines of a table the user wrote (a last line without its newline is kept)."""
     return read_text(path).splitlines()
+
+
+def read_pairs(path, columns):
+    """The rows of a two-column table the user wrote (comma or blank separated, `#` comments, an
+    optional header as its first line that is not a comment): a list of [a, b]. columns names
+    the two in the messages, e.g. "eps, T in K"."""
+    rows, header_allowed = [], True
+    for number, line in enumerate(read_table_lines(path), 1):
+        words = line.replace(",", " ").split()
+        if not words or words[0].startswith("#"):
+            continue
+        try:
+            values = [float(w) for w in words]
+        except ValueError:
+            if not header_allowed:
+                raise InputError(f"{path}:{number}: not two numbers: {line.strip()}") from None
+            header_allowed = False
+            continue
+        header_allowed = False
+        if len(values) != 2:
+            raise InputError(f"{path}:{number}: expected 2 columns ({columns}), "
+                             f"found {len(values)}")
+        rows.append(values)
+    return rows

@@ -6,7 +6,7 @@ import re
 
 import numpy as np
 
-from . import InputError, logfile, read_table_lines, sample
+from . import InputError, logfile, read_pairs, sample
 
 # axis labels of the thermo columns of examples/pyrolysis/in.pyrolysis (the paper's symbols)
 LABELS = {
@@ -82,23 +82,7 @@ def read_temperature(path):
     """Matrix strain and temperature (K) of a two-column table (comma or blank separated, an
     optional header line), sorted by strain; both must be strictly monotonic so that the
     temperature axis has one strain for each temperature."""
-    rows, header_allowed = [], True
-    for number, line in enumerate(read_table_lines(path), 1):
-        words = line.replace(",", " ").split()
-        if not words or words[0].startswith("#"):
-            continue
-        try:
-            values = [float(w) for w in words]
-        except ValueError:
-            if not header_allowed:
-                raise InputError(f"{path}:{number}: not two numbers: {line.strip()}")
-            header_allowed = False
-            continue
-        header_allowed = False
-        if len(values) != 2:
-            raise InputError(f"{path}:{number}: expected 2 columns (eps, T in K), "
-                             f"found {len(values)}")
-        rows.append(values)
+    rows = read_pairs(path, "eps, T in K")
     if len(rows) < 2:
         raise InputError(f"{path}: needs at least 2 rows of eps and T, found {len(rows)}")
     eps, temperature = np.array(sorted(rows)).T

@@ -13,7 +13,7 @@ import pathlib
 import numpy as np
 from scipy.optimize import brentq
 
-from . import InputError, nairn, read_table_lines
+from . import InputError, nairn, read_pairs
 
 PARAMETER_FILE = "pyrolysis_laminate.json"
 PROPERTY_NAMES = ("E_xUD", "E_zUD", "nu_xzUD", "G_yzUD", "G_xzUD", "nu_yzUD")
@@ -117,24 +117,9 @@ def read_strain_curve(path, percent=False):
     shrinkage along x relative to the 0° plies; positive puts the 90° ply in tension), two
     columns, comma or blank separated, an optional header; rows in order of heating."""
     try:
-        lines = read_table_lines(path)
+        rows = read_pairs(path, "T in K, strain")
     except FileNotFoundError:
         raise InputError(f"{path}: no such file") from None
-    rows = []
-    for number, line in enumerate(lines, 1):
-        words = line.replace(",", " ").split()
-        if not words or words[0].startswith("#"):
-            continue
-        try:
-            values = [float(w) for w in words]
-        except ValueError:
-            if rows:
-                raise InputError(f"{path}:{number}: not two numbers: {line.strip()}") from None
-            continue                          # the header
-        if len(values) != 2:
-            raise InputError(f"{path}:{number}: expected 2 columns (T in K, strain), "
-                             f"found {len(values)}")
-        rows.append(values)
     if len(rows) < 2:
         raise InputError(f"{path}: needs at least 2 rows of T and strain, found {len(rows)}")
     temperature, strain = np.array(rows).T
