@@ -58,6 +58,15 @@ namespace crack = pyrocrack::crack;
 
 namespace {
 
+// the largest lattice spacing of the bond style's spring types (0 without the style or springs)
+double largest_spacing(const BondSpringWeibull *springs, int ntypes)
+{
+  double spacing = 0.0;
+  for (int t = 1; springs && t <= ntypes; ++t)
+    if (springs->is_spring(t)) spacing = std::max(spacing, springs->lattice_spacing(t));
+  return spacing;
+}
+
 // global vector, in the order documented in docs/compute_crack_cluster.rst
 enum {
   V_NBONDS,
@@ -311,9 +320,8 @@ void ComputeCrackCluster::choose_bins()
 {
   double wanted = bin_wanted;
   if (wanted == 0.0) {
-    auto *springs = dynamic_cast<BondSpringWeibull *>(force->bond_match("spring/weibull"));
-    for (int t = 1; springs && t <= atom->nbondtypes; ++t)
-      if (springs->is_spring(t)) wanted = std::max(wanted, springs->lattice_spacing(t));
+    wanted = largest_spacing(
+        dynamic_cast<BondSpringWeibull *>(force->bond_match("spring/weibull")), atom->nbondtypes);
     // without it init() stops: with the bond style's message, or this one
     bins_unknown = wanted <= 0.0;
     if (bins_unknown) wanted = 1.0;
@@ -340,9 +348,8 @@ void ComputeCrackCluster::find_rows()
   double total[2];
   MPI_Allreduce(extent, total, 2, MPI_DOUBLE, MPI_MIN, world);
   if (total[0] > -total[1]) return;    // no atoms in the ply
-  double spacing = 0.0;
-  for (int t = 1; t <= atom->nbondtypes; ++t)
-    if (bond->is_spring(t)) spacing = std::max(spacing, bond->lattice_spacing(t));
+  const double spacing = largest_spacing(bond, atom->nbondtypes);
+  if (!(spacing > 0.0)) return;
   rows.y0 = total[0];
   rows.height = 0.5 * std::sqrt(3.0) * spacing;
   rows.count = (int) std::floor((-total[1] - total[0]) / rows.height + 0.5) + 1;
