@@ -38,7 +38,8 @@ def cmd_ensemble(args):
         raise InputError(f"--var takes NAME=VALUE, not {' '.join(wrong)}")
     variables = dict(v.split("=", 1) for v in args.var)
     outcome = ensemble.run_ensemble(args.lmp, args.deck, ensemble.parse_seeds(args.seeds),
-                                    args.out, variables, args.np, adopt=args.adopt)
+                                    args.out, variables, args.np, adopt=args.adopt,
+                                    retry=args.retry)
     counts = {k: list(outcome.values()).count(k)
               for k in ("ran", "resumed", "skipped", "refused", "failed")}
     print(", ".join(f"{n} {k}" for k, n in counts.items() if n))
@@ -169,6 +170,9 @@ def build_parser():
     runs.add_argument("--adopt", action="store_true", help="take sample folders without a "
                       "record (from in.partition or an older pyrocrack) as made by these "
                       "settings")
+    runs.add_argument("--retry", action="store_true", help="start a failed sample made by "
+                      "other settings afresh with these (else it is refused; its last log is "
+                      "kept as log.failed.lammps)")
     runs.set_defaults(func=cmd_ensemble)
 
     average = sub.add_parser("average", help="average thermo curves over the samples of an "

@@ -20,7 +20,7 @@ import subprocess
 import sys
 import tempfile
 
-from . import InputError, logfile, read_lines, read_text, sample
+from . import InputError, logfile, read_text, sample
 
 
 class SampleError(Exception):
@@ -94,23 +94,99 @@ def lammps_version(lmp):
             "lammps_library": {pathlib.Path(p).name: sha256(p) for p in libraries}}
 
 
+def deck_code(text):
+    """The deck's lines as LAMMPS reads them: comments (from a # outside quotes) and blank lines
+    left out, runs of blanks outside quotes made one, so that a comment does not change it."""
+    lines = []
+    for line in text.splitlines():
+        kept, quote, blank = [], None, False
+        for char in line:
+            if quote:
+                kept.append(char)
+                quote = None if char == quote else quote
+            elif char == "#":
+                break
+            elif char.isspace():
+                blank = bool(kept)
+            else:
+                if blank:
+                    kept.append(" ")
+                blank = False
+                kept.append(char)
+                quote = char if char in "'\"" else None
+        if kept:
+            lines.append("".join(kept))
+    return lines
+
+
+def deck_defaults(text):
+    """{name: first value} of the deck's `variable NAME index VALUE ...` lines (None when it
+    gives no value): what a sample gets for a variable that no -var sets."""
+    found = {}
+    for line in deck_code(text):
+        words = line.split()
+        if len(words) >= 3 and words[0] == "variable" and words[2] == "index":
+            found[words[1]] = words[3] if len(words) > 3 else None
+    return found
+
+
 def record_of(deck, seed, variables, version):
+    text = read_text(deck)
+    code = "\n".join(deck_code(text)) + "\n"
     return {"deck": str(pathlib.Path(deck).resolve()), "deck_sha256": sha256(deck),
+            "deck_code_sha256": hashlib.sha256(code.encode()).hexdigest(),
+            "deck_defaults": deck_defaults(text),
             "variables": {"seed": str(seed), **{k: str(v) for k, v in variables.items()}},
             **version}
 
 
+def same_value(a, b):
+    """Two values of a variable are the same when equal as text or as numbers (200 and 200.0)."""
+    if a == b:
+        return True
+    try:
+        return float(a) == float(b)
+    except (TypeError, ValueError):
+        return False
+
+
+def settings(old, new, same_deck):
+    """The variables each record's sample ran with, the deck's defaults included, as
+    {name: (value, from the deck)}. A record written before the defaults were recorded takes
+    those of the deck now when the deck is the same; otherwise both compare as given."""
+    def effective(record, defaults):
+        values = {n: (v, True) for n, v in defaults.items() if v is not None}
+        values.update({n: (v, False) for n, v in record.get("variables", {}).items()})
+        return values
+    if "deck_defaults" in old or same_deck:
+        return (effective(old, old.get("deck_defaults", new.get("deck_defaults", {}))),
+                effective(new, new.get("deck_defaults", {})))
+    return effective(old, {}), effective(new, {})
+
+
 def differences(old, new):
-    """What differs between two records, in words (the deck's path may change)."""
+    """What differs between two records, in words (the deck's path may change; its comments,
+    and a variable given with the deck's default value or as another spelling of the same
+    number, are no difference)."""
     found = []
-    if old.get("deck_sha256") != new["deck_sha256"]:
+    if "deck_code_sha256" in old and "deck_code_sha256" in new:
+        same_deck = old["deck_code_sha256"] == new["deck_code_sha256"]
+    else:    # a record made before the deck's code was hashed
+        same_deck = old.get("deck_sha256") == new["deck_sha256"]
+    if not same_deck:
         found.append(f"the deck changed ({old.get('deck')} had SHA-256 "
                      f"{str(old.get('deck_sha256'))[:12]}, now {new['deck_sha256'][:12]})")
-    before, now = old.get("variables", {}), new["variables"]
+    before, now = settings(old, new, same_deck)
+
+    def shown(entry):
+        if entry is None:
+            return "(unset)"
+        return f"{entry[0]} (the deck's)" if entry[1] else entry[0]
+
     for name in sorted(set(before) | set(now)):
-        if before.get(name) != now.get(name):
-            found.append(f"-var {name} {before.get(name, '(unset)')} -> "
-                         f"{now.get(name, '(unset)')}")
+        a, b = before.get(name), now.get(name)
+        if a is None or b is None or not same_value(a[0], b[0]):
+            found.append(f"-var {name} {shown(a)} -> {shown(b)}")
     if old.get("lammps") != new["lammps"]:
         found.append(f"{old.get('lammps')} -> {new['lammps']}")
     changed = sorted(n for n in set(old.get("plugins", {})) | set(new["plugins"])
@@ -125,8 +201,10 @@ def differences(old, new):
     return found
 
 
-def check_record(folder, record, adopt):
-    """Write the record of a new sample; SampleError when the folder's is another one."""
+def check_record(folder, record, adopt, retry=False):
+    """The record of what made the sample: the folder's, or `record` written for a new sample
+    (or, with retry, for a failed one made by other settings, started afresh). SampleError
+    when the folder's is another one."""
     path = folder / sample.RECORD
     if path.exists():
         try:
@@ -135,15 +213,37 @@ def check_record(folder, record, adopt):
             raise SampleError("refused", f"{path} is garbled; delete {folder} to rerun "
                               "it") from None
         found = differences(old, record)
-        if found:
-            raise SampleError("refused", f"made with other settings: {'; '.join(found)}. "
-                              f"Delete {folder} to rerun it, or use another --out")
-        return
+        if not found:
+            return old
+        failed = sample.status(folder)[0] == "failed"
+        if failed and retry:
+            start_afresh(folder)
+            path.write_text(json.dumps(record, indent=1) + "\n")
+            return record
+        hint = (" It failed: --retry starts it afresh with these settings." if failed else "")
+        raise SampleError("refused", f"made with other settings: {'; '.join(found)}. "
+                          f"Delete {folder} to rerun it, or use another --out.{hint}")
     if any(folder.iterdir()) and not adopt:
         raise SampleError("refused", f"{folder} holds files but no {sample.RECORD} (made by "
                           "in.partition or an older pyrocrack?); --adopt takes it as made by "
                           "these settings")
     path.write_text(json.dumps(record, indent=1) + "\n")
+    return record
+
+
+FAILED_LOG = "log.failed.lammps"
+
+
+def start_afresh(folder):
+    """Before a failed sample is retried with other settings: its last log is kept as
+    log.failed.lammps (the readers do not take it), the other logs, dumps, dump parts and
+    restart files of its tries are removed."""
+    found = sample.logs(folder)
+    if found:
+        os.replace(found[-1][1], folder / FAILED_LOG)
+    sample.clear_resumes(folder)
+    for path in [*sample.dump_files(folder), folder / sample.FIRST_LOG, folder / sample.FAILED]:
+        path.unlink(missing_ok=True)
 
 
 def sample_command(lmp, deck, seed, variables, nprocs, resume, log):
@@ -191,25 +291,20 @@ def run_lammps(cmd, folder, log, progress, popen):
     return code, lines[-1] if lines else ""
 
 
-def error_line(log):
-    """The first ERROR line of a log, or None."""
-    try:
-        return next((line for line in read_lines(log) if line.startswith("ERROR")), None)
-    except (OSError, InputError):
-        return None
-
-
 def run_sample(lmp, deck, seed, out, variables=None, nprocs=1, version=None,
-               popen=subprocess.Popen, progress=lambda row: None, adopt=False):
+               popen=subprocess.Popen, progress=lambda row: None, adopt=False, retry=False):
     """Run, resume or skip one sample; returns 'skipped', 'resumed' or 'ran'.
-    SampleError when it was refused or failed."""
+    SampleError when it was refused or failed. A sample is continued with the variables its
+    record names (the same settings, perhaps spelled otherwise: 200 for 200.0)."""
     variables = variables or {}
     folder = pathlib.Path(out) / f"seed-{seed}"
     folder.mkdir(parents=True, exist_ok=True)
     record = record_of(deck, seed, variables, version or lammps_version(lmp))
-    check_record(folder, record, adopt)
+    made = check_record(folder, record, adopt, retry)
+    variables = {k: v for k, v in made.get("variables", {}).items() if k != "seed"}
     if (folder / sample.FINISHED).exists():
         return "skipped"
+    (folder / sample.FAILED).unlink(missing_ok=True)
     start = sample.resume_point(folder)
     if start is None:
         sample.clear_resumes(folder)
@@ -221,8 +316,10 @@ def run_sample(lmp, deck, seed, out, variables=None, nprocs=1, version=None,
     cmd = sample_command(lmp, deck, seed, variables, nprocs, resume, log)
     code, stderr = run_lammps(cmd, folder, log, progress, popen)
     if code != 0:
-        reason = error_line(folder / log) or stderr or "no ERROR line in the log"
-        raise SampleError("failed", f"exit code {code}: {reason} (log: {folder / log})")
+        reason = sample.error_line(folder / log) or stderr or "no ERROR line in the log"
+        why = f"exit code {code}: {reason} (log: {folder / log})"
+        (folder / sample.FAILED).write_text(why + "\n")
+        raise SampleError("failed", why)
     sample.join_dumps(folder)
     (folder / sample.FINISHED).write_text(shlex.join(cmd) + "\n")
     return "ran" if resume is None else "resumed"
@@ -231,8 +328,7 @@ def run_sample(lmp, deck, seed, out, variables=None, nprocs=1, version=None,
 def index_variables(deck):
     """The names the deck defines with `variable NAME index ...`: the ones `lmp -var NAME VALUE`
     sets (LAMMPS skips an index variable's line when -var defined it)."""
-    return {m.group(1) for m in re.finditer(r"^\s*variable\s+(\S+)\s+index\b",
-                                             read_text(deck), re.MULTILINE)}
+    return set(deck_defaults(read_text(deck)))
 
 
 def check_variables(deck, variables):
@@ -246,7 +342,7 @@ def check_variables(deck, variables):
 
 
 def run_ensemble(lmp, deck, seeds, out, variables=None, nprocs=1, popen=subprocess.Popen,
-                 adopt=False, bar_file=None):
+                 adopt=False, bar_file=None, retry=False):
     """Run every seed; returns {seed: 'ran', 'resumed', 'skipped', 'refused' or 'failed'}.
     A progress bar over the samples (on a terminal) shows the running one's step and
     eps/eps_c from its log; a line per sample says what became of it."""
@@ -267,7 +363,7 @@ def run_ensemble(lmp, deck, seeds, out, variables=None, nprocs=1, popen=subproce
             bar.set_postfix_str(f"seed {seed}")
             try:
                 outcome[seed] = run_sample(lmp, deck, seed, out, variables, nprocs, version,
-                                           popen, progress, adopt)
+                                           popen, progress, adopt, retry)
                 bar.write(f"seed {seed}: {outcome[seed]}", file=sys.stdout)
             except SampleError as error:
                 outcome[seed] = error.outcome

@@ -2,6 +2,7 @@
 
     sample.json              what produced the sample (written and checked by ensemble.py)
     finished                 LAMMPS ended without error
+    failed                   its last run failed: why, in one line (removed when it runs again)
     log.lammps               the log of the first run
     log.resumed.<R>.lammps   the log of a resume from the restart file of step R
     <dump>, <dump>.part      a text dump; while a resume runs, the snapshots up to its restart
@@ -14,10 +15,11 @@ import os
 import pathlib
 import re
 
-from . import dump, logfile
+from . import InputError, dump, logfile, read_lines
 
 RECORD = "sample.json"
 FINISHED = "finished"
+FAILED = "failed"
 FIRST_LOG = "log.lammps"
 PART = ".part"
 
@@ -44,6 +46,42 @@ def logs(folder):
 def read_record(folder):
     """The sample's continuous thermo record (logfile.read_record of its logs)."""
     return logfile.read_record([path for _, path in logs(folder)])
+
+
+def error_line(log):
+    """The first ERROR line of a log, or None."""
+    try:
+        return next((line for line in read_lines(log) if line.startswith("ERROR")), None)
+    except (OSError, InputError):
+        return None
+
+
+def status(folder):
+    """What became of a sample: ("finished", ""), ("failed", why) or ("unfinished", where it
+    stopped). Finished: the file `finished` (ensemble), or, for a folder without a record (made
+    by in.partition or by hand), a last log that reached LAMMPS's "Total wall time" line.
+    Failed: the file `failed` (ensemble), or an ERROR line in the last log. Otherwise the sample
+    was interrupted, is running, or never started."""
+    folder = pathlib.Path(folder)
+    if (folder / FINISHED).exists():
+        return "finished", ""
+    if (folder / FAILED).exists():
+        return "failed", (folder / FAILED).read_text().strip() or "failed"
+    found = logs(folder)
+    if not found:
+        return "unfinished", "not started"
+    last = found[-1][1]
+    error = error_line(last)
+    if error:
+        return "failed", error
+    try:
+        ended = any(line.startswith("Total wall time") for line in read_lines(last))
+        steps = read_record(folder).get("Step", [])
+    except (OSError, InputError) as problem:
+        return "failed", str(problem)
+    if ended and not (folder / RECORD).exists():
+        return "finished", ""
+    return "unfinished", f"stopped at step {steps[-1]:.0f}" if steps else "no thermo rows"
 
 
 def restarts(folder):
@@ -79,7 +117,7 @@ def _is_dump(path):
         return handle.read(6) == b"ITEM: "
 
 
-def _dumps(folder):
+def dump_files(folder):
     """The text dumps of the folder (found by their first line) and those with a part only."""
     names = set()
     for path in pathlib.Path(folder).iterdir():
@@ -125,7 +163,7 @@ def prepare_resume(folder, step):
 def keep_dumps(folder, step):
     """Move each dump's snapshots up to `step` into <dump>.part. The dump and its part
     together always hold the record, whenever a kill comes."""
-    for path in _dumps(folder):
+    for path in dump_files(folder):
         part = path.with_name(path.name + PART)
         _write(part, [s for s in _joined([part, path]) if s[0] <= step])
         path.unlink(missing_ok=True)
@@ -133,7 +171,7 @@ def keep_dumps(folder, step):
 
 def join_dumps(folder):
     """After a run ended: each dump becomes its part followed by what the run wrote."""
-    for path in _dumps(folder):
+    for path in dump_files(folder):
         part = path.with_name(path.name + PART)
         if part.exists():
             _write(path, _joined([part, path]))

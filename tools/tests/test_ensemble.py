@@ -299,3 +299,64 @@ def test_lammps_that_does_not_run_is_one_line(tmp_path, capsys, monkeypatch, pro
     assert cli.main(["ensemble", str(deck(tmp_path)), "--lmp", program, "--out",
                      str(tmp_path / "runs")]) == 1
     assert capsys.readouterr().err == f"pyrocrack ensemble: {message}\n"
+
+
+def test_equal_settings_are_not_refused(tmp_path, capsys):
+    """issue 20, item 8: --var m=4 (the deck's default) was refused against a sample made with m
+    unset, nx=200.0 against 200, and a comment added to the deck was a changed deck."""
+    deck(tmp_path).write_text("variable m index 4\nvariable nx index 100\nvariable seed index 1\n"
+                              "run 1000 upto\n")
+    runner = FakeLammps()
+    assert run(tmp_path, [1], runner, {"nx": "200"}) == {1: "ran"}
+    assert run(tmp_path, [1], runner, {"nx": "200.0", "m": "4"}) == {1: "skipped"}
+    deck(tmp_path).write_text("# a comment\nvariable  m index 4   # Weibull modulus\n\n"
+                              "variable nx index 100\nvariable seed index 1\nrun 1000 upto\n")
+    assert run(tmp_path, [1], runner, {"nx": "2e2"}) == {1: "skipped"}
+    # an interrupted sample continues with the values its record names
+    (tmp_path / "runs" / "seed-1" / "finished").unlink()
+    assert run(tmp_path, [1], runner, {"nx": "200.0", "m": "4.0"}) == {1: "resumed"}
+    command = runner.commands[-1][1]
+    assert command[command.index("nx") + 1] == "200" and "m" not in command
+    capsys.readouterr()
+    # what differs is still a difference, and a changed line of code is a changed deck
+    assert run(tmp_path, [1], runner, {"nx": "200", "m": "2"}) == {1: "refused"}
+    assert "-var m 4 (the deck's) -> 2" in capsys.readouterr().err
+    deck(tmp_path).write_text("variable m index 4\nvariable nx index 100\nvariable seed index 1\n"
+                              "run 2000 upto\n")
+    assert run(tmp_path, [1], runner, {"nx": "200"}) == {1: "refused"}
+    assert "the deck changed" in capsys.readouterr().err
+
+
+def test_a_record_without_the_decks_defaults_takes_those_of_the_same_deck(tmp_path):
+    """Records written before the defaults were recorded: m unset equals --var m=4 when the
+    deck is the same file."""
+    old = ensemble.record_of(deck(tmp_path), 1, {}, VERSION)
+    del old["deck_defaults"], old["deck_code_sha256"]
+    now = ensemble.record_of(deck(tmp_path), 1, {"m": "4"}, VERSION)
+    assert ensemble.differences(old, now) == []
+    assert ensemble.differences(old, ensemble.record_of(deck(tmp_path), 1, {"m": "2"}, VERSION)
+                                ) == ["-var m 4 (the deck's) -> 2"]
+
+
+def test_a_failed_sample_is_retried_with_other_settings(tmp_path, capsys):
+    """issue 20, item 8: a failed sample could not be rerun with fixed settings without
+    deleting its folder by hand."""
+    assert run(tmp_path, [1, 2], FakeLammps(fail_seed=1)) == {1: "failed", 2: "ran"}
+    folder = tmp_path / "runs" / "seed-1"
+    assert sample.status(folder)[0] == "failed"
+    capsys.readouterr()
+    assert run(tmp_path, [1, 2], FakeLammps(), {"m": "2"}) == {1: "refused", 2: "refused"}
+    errors = capsys.readouterr().err.splitlines()
+    assert errors[0].endswith("It failed: --retry starts it afresh with these settings.")
+    assert "--retry" not in errors[1]    # seed 2 finished: it is not retried
+    (folder / "out.500.restart").write_text("x")
+    runner = FakeLammps()
+    assert cli.build_parser().parse_args(["ensemble", "in.deck", "--retry"]).retry
+    assert run(tmp_path, [1, 2], runner, {"m": "2"}, retry=True) == {1: "ran", 2: "refused"}
+    assert "resume" not in runner.commands[0][1]    # afresh, not from the earlier restart
+    assert json.loads((folder / "sample.json").read_text())["variables"]["m"] == "2"
+    assert "ERROR: Illegal fix gear" in (folder / "log.failed.lammps").read_text()
+    assert sample.status(folder) == ("finished", "")
+    assert sorted(p.name for p in folder.iterdir()) == [
+        "dump.atoms", "finished", "log.failed.lammps", "log.lammps", "out.1000.restart",
+        "out.500.restart", "sample.json"]
