@@ -46,8 +46,17 @@ def cmd_ensemble(args):
     return 1 if counts["refused"] or counts["failed"] else 0
 
 
+def load(folder, args):
+    """An ensemble's samples for average and curves; the line of what was left out or taken
+    though unfinished goes to stderr."""
+    tables = curves.load_ensemble(folder, [args.x] + args.y, args.unfinished)
+    if tables.note():
+        print(f"pyrocrack {args.command}: {tables.note()}", file=sys.stderr)
+    return tables
+
+
 def cmd_average(args):
-    tables = curves.load_ensemble(args.out, [args.x] + args.y)
+    tables = load(args.out, args)
     results = [curves.ensemble_average(tables, args.x, y) for y in args.y]
     if args.png:    # first: a reader of the table that stops early (| head) must not lose it
         import matplotlib
@@ -61,6 +70,9 @@ def cmd_average(args):
         axes.legend()
         figure.tight_layout()
         figure.savefig(args.png, dpi=150)
+    if tables.unfinished:    # the table itself says so: its first line
+        print("# with unfinished samples: " + ", ".join(f"{n} ({why})"
+                                                       for n, why in tables.unfinished))
     print(" ".join([args.x] + [f"{y} {y}_stderr" for y in args.y]))
     for i, xv in enumerate(results[0][0]):
         print(" ".join([f"{xv:.8g}"] + [f"{m[i]:.8g} {e[i]:.8g}" for _, m, e in results]))
@@ -78,8 +90,7 @@ def cmd_curves(args):
         if args.x != "eps":
             raise InputError(f"--temperature needs --x eps (the matrix strain), not {args.x}")
         temperature = curves.read_temperature(args.temperature)
-    ensembles = [curves.average_ensemble(curves.load_ensemble(folder, [args.x] + args.y),
-                                         label, args.x, args.y)
+    ensembles = [curves.average_ensemble(load(folder, args), label, args.x, args.y)
                  for folder, label in zip(args.ensembles, labels)]
     if args.csv:
         curves.write_csv(args.csv, ensembles, args.x, args.y)
@@ -144,6 +155,10 @@ class Parser(argparse.ArgumentParser):
         self.exit(1, f"{self.prog}: {message} (see {self.prog} --help)\n")
 
 
+UNFINISHED = ("average the unfinished and failed samples too, up to the shortest one's end "
+              "(default: only finished ones; the others are named on stderr)")
+
+
 def build_parser():
     parser = Parser(prog="pyrocrack", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -182,6 +197,7 @@ def build_parser():
     average.add_argument("--y", required=True, action="extend", nargs="+",
                          help="column(s) to average (--y A B, or repeated)")
     average.add_argument("--png", help="also plot into this PNG file")
+    average.add_argument("--unfinished", action="store_true", help=UNFINISHED)
     average.set_defaults(func=cmd_average)
 
     snap = sub.add_parser("snapshot", help="draw a snapshot of an atom dump into a PNG file")
@@ -252,6 +268,7 @@ def build_parser():
     plot.add_argument("--y", required=True, action="extend", nargs="+", help="column of a "
                       "panel each (--y A B, or repeated)")
     plot.add_argument("--png", help="write the figure to this PNG file")
+    plot.add_argument("--unfinished", action="store_true", help=UNFINISHED)
     plot.add_argument("--csv", help="write the means and standard errors to this CSV file")
     plot.add_argument("--temperature", help="CSV of matrix strain eps and temperature in K: a "
                       "top axis of temperature (needs --x eps)")

@@ -1,6 +1,7 @@
 """Curves from thermo output: one column against another, averaged over an ensemble."""
 import csv
 import dataclasses
+import json
 import pathlib
 import re
 
@@ -39,26 +40,110 @@ def thermo_table(paths):
     return {c: np.asarray(v) for c, v in logfile.read_record(paths).items()}
 
 
-def load_ensemble(folder, columns=()):
-    """The thermo tables of the samples `folder`/seed-N, in seed order; checks `columns`."""
+class Samples(list):
+    """The thermo tables of the samples an ensemble's average takes (a list, in seed order), and
+    what it says about them: names (their folders' names), left_out [(name, why)] (failed or
+    unfinished samples not averaged), unfinished [(name, why)] (averaged though not finished:
+    load_ensemble's unfinished=True) and unchecked (names of samples without a record, whose
+    settings could not be compared)."""
+
+    def __init__(self, folder):
+        super().__init__()
+        self.folder = folder
+        self.names, self.left_out, self.unfinished, self.unchecked = [], [], [], []
+
+    def note(self):
+        """One line naming the samples left out, the unfinished ones averaged and the
+        unchecked ones, or "" when every sample is finished and recorded."""
+        parts = []
+        if self.left_out:
+            parts.append("left out " + ", ".join(f"{n} ({why})" for n, why in self.left_out)
+                         + " (--unfinished averages the unfinished and failed ones too)")
+        if self.unfinished:
+            parts.append(f"averaged {len(self.unfinished)} unfinished sample"
+                         f"{'s' if len(self.unfinished) > 1 else ''} too: "
+                         + ", ".join(f"{n} ({why})" for n, why in self.unfinished)
+                         + "; the curves end where the shortest sample ends")
+        if self.unchecked:
+            parts.append(f"{', '.join(self.unchecked)}: no {sample.RECORD}, settings not "
+                         "compared")
+        return f"{self.folder}: " + "; ".join(parts) if parts else ""
+
+
+def sample_folders(folder):
+    """The sample folders folder/seed-N (with a log or a record), in seed order."""
+    return sorted((p for p in folder.glob("seed-*")
+                   if p.is_dir() and (sample.logs(p) or (p / sample.RECORD).exists())),
+                  key=lambda p: [int(n) for n in re.findall(r"\d+", p.name)])
+
+
+def read_sample_record(path):
+    try:
+        return json.loads((path / sample.RECORD).read_text())
+    except ValueError:
+        raise InputError(f"{path / sample.RECORD}: garbled") from None
+
+
+def check_settings(folder, names, records):
+    """InputError naming the samples whose records differ from the first one's (other than in
+    the seed): an average of m = 2 among m = 4 samples is no ensemble mean."""
+    from .ensemble import differences
+
+    def without_seed(record):
+        return dict(record, variables={k: v for k, v in record.get("variables", {}).items()
+                                       if k != "seed"})
+    recorded = [(n, without_seed(r)) for n, r in zip(names, records) if r is not None]
+    if not recorded:
+        return
+    first, reference = recorded[0]
+    other = [(n, differences(reference, r)) for n, r in recorded[1:]]
+    other = [(n, found) for n, found in other if found]
+    if other:
+        raise InputError(f"{folder}: samples made with other settings than {first}: "
+                         + "; ".join(f"{n} ({', '.join(found)})" for n, found in other)
+                         + ": an ensemble's samples differ only in the seed")
+
+
+def load_ensemble(folder, columns=(), unfinished=False):
+    """The thermo tables of the finished samples `folder`/seed-N, in seed order (Samples);
+    checks `columns`, and that the samples were made by the same settings (their sample.json).
+    Failed and unfinished samples are left out and named, or with unfinished=True averaged too
+    (those with thermo rows)."""
     folder = pathlib.Path(folder)
     if not folder.is_dir():
         raise InputError(f"{folder}: no such folder")
-    samples = sorted((p for p in folder.glob("seed-*") if sample.logs(p)),
-                     key=lambda p: [int(n) for n in re.findall(r"\d+", p.name)])
+    samples = sample_folders(folder)
     if not samples:
         if sample.logs(folder):
             raise InputError(f"{folder}: one sample, not an ensemble of samples (seed-*/log.lammps)"
                              f": give the folder that holds it, {folder.parent}")
         raise InputError(f"{folder}: no sample logs (seed-*/log.lammps)")
-    tables = []
+    tables, records = Samples(folder), []
     for path in samples:
+        state, why = sample.status(path)
+        if state != "finished" and not unfinished:
+            tables.left_out.append((path.name, f"{state}: {why}"))
+            continue
         table = thermo_table([log for _, log in sample.logs(path)])
+        if state != "finished" and not len(table.get("Step", ())):
+            tables.left_out.append((path.name, f"{state}: {why}"))
+            continue
         missing = [c for c in columns if c not in table]
         if missing:
             raise InputError(f"{path}: no thermo column {', '.join(missing)} "
                              f"(have: {' '.join(table) or 'no thermo output'})")
+        if state != "finished":
+            tables.unfinished.append((path.name, f"{state}: {why}"))
         tables.append(table)
+        tables.names.append(path.name)
+        records.append(read_sample_record(path) if (path / sample.RECORD).exists() else None)
+    if not tables:
+        raise InputError(f"{folder}: no finished sample: "
+                         + ", ".join(f"{n} ({why})" for n, why in tables.left_out)
+                         + " (--unfinished averages the unfinished and failed ones too)")
+    check_settings(folder, tables.names, records)
+    if any(r is not None for r in records):
+        tables.unchecked = [n for n, r in zip(tables.names, records) if r is None]
     return tables
 
 
@@ -127,13 +212,19 @@ class EnsembleCurves:
     x: np.ndarray
     mean: dict
     error: dict
+    unfinished: int = 0    # of the samples, how many were not finished (load_ensemble's option)
+
+    def legend(self):
+        extra = f", {self.unfinished} unfinished" if self.unfinished else ""
+        return f"{self.label} (n = {self.samples}{extra})"
 
 
 def average_ensemble(tables, label, x, ys):
     results = {y: ensemble_average(tables, x, y) for y in ys}
     grid = results[ys[0]][0]
     return EnsembleCurves(label, len(tables), grid, {y: r[1] for y, r in results.items()},
-                          {y: r[2] for y, r in results.items()})
+                          {y: r[2] for y, r in results.items()},
+                          len(getattr(tables, "unfinished", ())))
 
 
 def plot_ensembles(ensembles, x, ys, temperature=None, title=DEFAULT_TITLE):
@@ -147,7 +238,7 @@ def plot_ensembles(ensembles, x, ys, temperature=None, title=DEFAULT_TITLE):
     for y, axes in zip(ys, panels[0]):
         for ensemble in ensembles:
             mean, error = ensemble.mean[y], ensemble.error[y]
-            line, = axes.plot(ensemble.x, mean, label=f"{ensemble.label} (n = {ensemble.samples})")
+            line, = axes.plot(ensemble.x, mean, label=ensemble.legend())
             axes.fill_between(ensemble.x, mean - error, mean + error, color=line.get_color(),
                               alpha=0.25, linewidth=0)
         # no margin on x: a temperature axis must not reach beyond the data
@@ -168,11 +259,11 @@ def write_csv(path, ensembles, x, ys):
     """Long format: one row per ensemble and grid point, the mean and error of every y."""
     with open(path, "w", newline="") as handle:
         out = csv.writer(handle)
-        out.writerow(["ensemble", "samples", x] + [f"{y}{part}" for y in ys
-                                                   for part in ("", "_stderr")])
+        out.writerow(["ensemble", "samples", "unfinished", x]
+                     + [f"{y}{part}" for y in ys for part in ("", "_stderr")])
         for ensemble in ensembles:
             for i, xv in enumerate(ensemble.x):
-                row = [ensemble.label, ensemble.samples, f"{xv:.10g}"]
+                row = [ensemble.label, ensemble.samples, ensemble.unfinished, f"{xv:.10g}"]
                 for y in ys:
                     row += [f"{ensemble.mean[y][i]:.10g}", f"{ensemble.error[y][i]:.10g}"]
                 out.writerow(row)

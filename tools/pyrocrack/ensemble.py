@@ -172,10 +172,10 @@ def differences(old, new):
     if "deck_code_sha256" in old and "deck_code_sha256" in new:
         same_deck = old["deck_code_sha256"] == new["deck_code_sha256"]
     else:    # a record made before the deck's code was hashed
-        same_deck = old.get("deck_sha256") == new["deck_sha256"]
+        same_deck = old.get("deck_sha256") == new.get("deck_sha256")
     if not same_deck:
         found.append(f"the deck changed ({old.get('deck')} had SHA-256 "
-                     f"{str(old.get('deck_sha256'))[:12]}, now {new['deck_sha256'][:12]})")
+                     f"{str(old.get('deck_sha256'))[:12]}, now {str(new.get('deck_sha256'))[:12]})")
     before, now = settings(old, new, same_deck)
 
     def shown(entry):
@@ -187,10 +187,11 @@ def differences(old, new):
         a, b = before.get(name), now.get(name)
         if a is None or b is None or not same_value(a[0], b[0]):
             found.append(f"-var {name} {shown(a)} -> {shown(b)}")
-    if old.get("lammps") != new["lammps"]:
-        found.append(f"{old.get('lammps')} -> {new['lammps']}")
-    changed = sorted(n for n in set(old.get("plugins", {})) | set(new["plugins"])
-                     if old.get("plugins", {}).get(n) != new["plugins"].get(n))
+    if old.get("lammps") != new.get("lammps"):
+        found.append(f"{old.get('lammps')} -> {new.get('lammps')}")
+    plugins = old.get("plugins", {}), new.get("plugins", {})
+    changed = sorted(n for n in set(plugins[0]) | set(plugins[1])
+                     if plugins[0].get(n) != plugins[1].get(n))
     if changed:
         found.append(f"the package's build changed ({', '.join(changed)})")
     # records written before the library was recorded are not refused for lacking it

@@ -11,11 +11,14 @@ from pyrocrack import InputError, cli, curves, ensemble
 COLUMNS = ["Step", "eps", "eps/eps_c", "broken/bonds", "Nseg_t/l"]
 
 
-def write_log(path, rows, columns=COLUMNS):
+def write_log(path, rows, columns=COLUMNS, ended=True):
+    """A log of thermo rows; ended: LAMMPS's last line, as in the log of a run that ended."""
     path.parent.mkdir(parents=True, exist_ok=True)
     lines = ["LAMMPS (4 Jul 2026)", "   " + "   ".join(columns)]
     lines += ["  ".join(f"{v:g}" for v in row) for row in rows]
-    path.write_text("\n".join(lines + ["Loop time of 0.1 on 1 procs for 10 steps", ""]))
+    lines += ["Loop time of 0.1 on 1 procs for 10 steps"] + (["Total wall time: 0:00:01"]
+                                                             if ended else [])
+    path.write_text("\n".join(lines + [""]))
 
 
 def sample(folder, seed, x, y, name="log.lammps"):
@@ -218,3 +221,82 @@ def test_a_reader_that_stops_early_loses_nothing(tmp_path):
         assert pipeline.returncode == 0 and pipeline.stderr == "", pipeline.stderr
         assert len(pipeline.stdout.splitlines()) == 1
     assert png.stat().st_size > 0
+
+
+def test_failed_and_unfinished_samples_are_named_and_left_out(tmp_path, capsys):
+    """issue 20, item 5: a crashed sample collapsed the mean, an interrupted one cut every curve
+    off at its last strain, both without a word and with exit code 0."""
+    ensemble_folder = tmp_path / "e"
+    sample(ensemble_folder, 1, [0, 1, 2, 3], [0, 1, 2, 3])
+    sample(ensemble_folder, 2, [0, 1, 2, 3], [0, 3, 6, 9])
+    crashed = ensemble_folder / "seed-3" / "log.lammps"
+    crashed.parent.mkdir()
+    crashed.write_text("LAMMPS (4 Jul 2026)\nERROR: Lost atoms: original 10 current 9\n")
+    write_log(ensemble_folder / "seed-4" / "log.lammps",
+              [(0, 0, 0, 0, 0), (10, 0.1, 1, 5, 10)], ended=False)    # killed at step 10
+    command = ["average", str(ensemble_folder), "--x", "eps/eps_c", "--y", "broken/bonds"]
+    assert cli.main(command) == 0
+    out, err = capsys.readouterr()
+    assert [line.split()[:2] for line in out.splitlines()[1:]] == [
+        ["0", "0"], ["1", "2"], ["2", "4"], ["3", "6"]]    # seeds 1 and 2 alone
+    assert err == (f"pyrocrack average: {ensemble_folder}: left out seed-3 (failed: ERROR: Lost "
+                   "atoms: original 10 current 9), seed-4 (unfinished: stopped at step 10) "
+                   "(--unfinished averages the unfinished and failed ones too)\n")
+    # asked for, the unfinished one is averaged in and the output says so; the crashed one has
+    # no rows to average
+    assert cli.main(command + ["--unfinished"]) == 0
+    out, err = capsys.readouterr()
+    lines = out.splitlines()
+    assert lines[0] == "# with unfinished samples: seed-4 (unfinished: stopped at step 10)"
+    assert [line.split()[:2] for line in lines[2:]] == [["0", "0"], ["1", "3"]]
+    assert "left out seed-3 (failed: ERROR: Lost atoms" in err
+    assert "averaged 1 unfinished sample too: seed-4" in err
+    csv_path = tmp_path / "e.csv"
+    assert cli.main(["curves", str(ensemble_folder), "--y", "broken/bonds", "--csv",
+                     str(csv_path), "--unfinished"]) == 0
+    assert {(r["samples"], r["unfinished"]) for r in read_csv(csv_path)} == {("3", "1")}
+    tables = curves.load_ensemble(ensemble_folder, unfinished=True)
+    figure = curves.plot_ensembles([curves.average_ensemble(tables, "e", "eps/eps_c",
+                                                            ["broken/bonds"])],
+                                   "eps/eps_c", ["broken/bonds"])
+    assert [t.get_text() for t in figure.axes[0].get_legend().get_texts()] == [
+        "e (n = 3, 1 unfinished)"]
+    # nothing finished: an error naming them
+    for seed in (1, 2):
+        write_log(ensemble_folder / f"seed-{seed}" / "log.lammps", [(0, 0, 0, 0, 0)], ended=False)
+    capsys.readouterr()
+    assert cli.main(command) == 1
+    err = capsys.readouterr().err
+    assert err.startswith(f"pyrocrack average: {ensemble_folder}: no finished sample: seed-1 "
+                          "(unfinished: stopped at step 0), seed-2") and err.count("\n") == 1
+
+
+def test_samples_made_with_other_settings_are_refused(tmp_path, capsys):
+    """issue 20, item 5: samples of m = 2 among m = 4, or of another dt, were averaged in
+    although sample.json records their settings."""
+    import json
+    deck = tmp_path / "in.deck"
+    deck.write_text("variable m index 4\nvariable dt index 0.035\nrun 1000 upto\n")
+    version = {"lammps": "LAMMPS (4 Jul 2026)", "plugins": {"pyrocrackplugin.so": "ab"}}
+    folder = tmp_path / "e"
+    settings = {1: {}, 2: {"m": "4.0"}, 3: {"m": "2"}, 4: {"dt": "0.02"}}
+    for seed, variables in settings.items():
+        sample(folder, seed, [0, 1, 2], [0, seed, 2 * seed])
+        (folder / f"seed-{seed}" / "finished").write_text("")
+        (folder / f"seed-{seed}" / "sample.json").write_text(json.dumps(
+            ensemble.record_of(deck, seed, variables, version)))
+    command = ["average", str(folder), "--x", "eps/eps_c", "--y", "broken/bonds"]
+    assert cli.main(command) == 1
+    assert capsys.readouterr().err == (
+        f"pyrocrack average: {folder}: samples made with other settings than seed-1: seed-3 "
+        "(-var m 4 (the deck's) -> 2); seed-4 (-var dt 0.035 (the deck's) -> 0.02): an "
+        "ensemble's samples differ only in the seed\n")
+    assert cli.main(["curves", str(folder), "--y", "broken/bonds", "--csv",
+                     str(tmp_path / "a.csv")]) == 1
+    assert "seed-3 (-var m 4 (the deck's) -> 2)" in capsys.readouterr().err
+    # m = 4.0 given is the deck's m = 4; a sample without a record is named, not compared
+    for seed in (3, 4):
+        (folder / f"seed-{seed}" / "sample.json").unlink()
+    assert cli.main(command) == 0
+    assert capsys.readouterr().err == (f"pyrocrack average: {folder}: seed-3, seed-4: no "
+                                       "sample.json, settings not compared\n")
