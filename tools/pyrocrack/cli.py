@@ -6,7 +6,8 @@ import sys
 
 import numpy as np
 
-from . import InputError, curves, cuts, ensemble, logfile, mmd, quasistatic, sample, snapshot
+from . import (InputError, curves, cuts, ensemble, lattice, logfile, mmd, quasistatic, sample,
+               snapshot)
 
 
 def cmd_thermo(args):
@@ -57,25 +58,18 @@ def load(folder, args):
 
 def cmd_average(args):
     tables = load(args.out, args)
-    results = [curves.ensemble_average(tables, args.x, y) for y in args.y]
+    name = pathlib.Path(args.out).resolve().name
+    result = curves.average_ensemble(tables, name, args.x, args.y)
     if args.png:    # first: a reader of the table that stops early (| head) must not lose it
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        figure, axes = plt.subplots(figsize=(6, 4))
-        for y, (grid, mean, error) in zip(args.y, results):
-            axes.plot(grid, mean, label=f"{y} (mean of {len(tables)})")
-            axes.fill_between(grid, mean - error, mean + error, alpha=0.3)
-        axes.set_xlabel(curves.axis_label(args.x))
-        axes.legend()
-        figure.tight_layout()
+        figure = curves.plot_ensembles([result], args.x, args.y)
         figure.savefig(args.png, dpi=150)
     if tables.unfinished:    # the table itself says so: its first line
         print("# with unfinished samples: " + ", ".join(f"{n} ({why})"
                                                        for n, why in tables.unfinished))
     print(" ".join([args.x] + [f"{y} {y}_stderr" for y in args.y]))
-    for i, xv in enumerate(results[0][0]):
-        print(" ".join([f"{xv:.8g}"] + [f"{m[i]:.8g} {e[i]:.8g}" for _, m, e in results]))
+    for i, xv in enumerate(result.x):
+        print(" ".join([f"{xv:.8g}"] + [f"{result.mean[y][i]:.8g} {result.error[y][i]:.8g}"
+                                        for y in args.y]))
     return 0
 
 
@@ -103,19 +97,22 @@ def cmd_curves(args):
 
 
 def cmd_snapshot(args):
+    if args.strips is not None and args.strips < 1:
+        raise InputError(f"--strips must be 1 or more, not {args.strips}")
     if args.cracks:
         if not args.bonds:
             raise InputError("--cracks needs --bonds (the dump of every bond with its type)")
         if args.color:
             raise InputError("--color colours fibres; it does not go with --cracks")
-        if args.strips is not None and args.strips < 1:
-            raise InputError(f"--strips must be 1 or more, not {args.strips}")
-        step, counts = snapshot.render_cracks(args.dump, args.cracks, args.bonds, args.png,
-                                              args.step, args.strips, args.profile, args.log)
+        types = lattice.bond_types(args.matrix, args.interface)
+        step, counts, figure = snapshot.render_cracks(args.dump, args.cracks, args.bonds,
+                                                      args.step, args.strips, args.profile,
+                                                      args.log, types)
     else:
-        if args.bonds or args.strips or args.profile or args.log:
-            raise InputError("--bonds, --strips, --profile and --log go with --cracks")
-        step = snapshot.render(args.dump, args.png, args.color, args.step)
+        if args.bonds or args.profile or args.matrix or args.interface:
+            raise InputError("--bonds, --profile, --matrix and --interface go with --cracks")
+        step, figure = snapshot.render(args.dump, args.color, args.step, args.log, args.strips)
+    figure.savefig(args.png, dpi=200)
     print(f"wrote {args.png} (step {step})")
     return 0
 
@@ -123,8 +120,9 @@ def cmd_snapshot(args):
 def cmd_cuts(args):
     if not 0.0 < args.fraction < 1.0:
         raise InputError(f"--fraction must be between 0 and 1, not {args.fraction}")
-    step, xs, profile, thickness, length = cuts.analyse(args.dump, args.bonds, args.step,
-                                                        args.half_width, args.pitch)
+    step, xs, profile, thickness, length = cuts.analyse(
+        args.dump, args.bonds, args.step, args.half_width, args.pitch,
+        lattice.bond_types(args.matrix, args.interface))
     bands = cuts.crack_bands(xs, profile, args.fraction)
     print(f"step {step}: {len(bands)} crack bands where at most {args.fraction:g} of the springs "
           f"hold (ply thickness t = {thickness:.4g}, length l = {length:.4g}, "
@@ -154,6 +152,20 @@ class Parser(argparse.ArgumentParser):
     def error(self, message):
         self.exit(1, f"{self.prog}: {message} (see {self.prog} --help)\n")
 
+
+def add_type_options(parser, prefix=""):
+    """--matrix and --interface: the deck's spring types, as compute crack/cluster's keywords."""
+    parser.add_argument("--matrix", action="extend", nargs="+", metavar="TYPE:BROKEN",
+                        help=f"{prefix}bond types of the matrix springs, each with the type it "
+                        "breaks into (default the flagship deck's 1:2)")
+    parser.add_argument("--interface", action="extend", nargs="+", metavar="TYPE:BROKEN",
+                        help=f"{prefix}bond types of the interface springs, each with the type "
+                        "it breaks into (default the flagship deck's 3:4)")
+
+
+# the commands that draw figures; the command line is the one place that picks matplotlib's
+# backend (a library function must not switch a notebook's)
+FIGURES = {"average", "curves", "snapshot", "mmd"}
 
 UNFINISHED = ("average the unfinished and failed samples too, up to the shortest one's end "
               "(default: only finished ones; the others are named on stderr)")
@@ -211,11 +223,13 @@ def build_parser():
                       "crack segmentation ...): draw every broken spring as a crack segment")
     snap.add_argument("--bonds", help="dump local of every bond (batom1 batom2 btype), with "
                       "--cracks: intact spring length, delaminations")
-    snap.add_argument("--strips", type=int, default=None, help="with --cracks: draw the ply in "
-                      "this many stacked strips (default: more than one for long plies)")
+    snap.add_argument("--strips", type=int, default=None, help="draw the ply in this many "
+                      "stacked strips (default: more than one for long plies)")
     snap.add_argument("--profile", help="with --cracks: the deck's profile file "
                       "(profile.pyrolysis): mark the segmentation cracks by relief")
-    snap.add_argument("--log", help="with --cracks: the deck's log, for eps/eps_c in the title")
+    snap.add_argument("--log", help="the deck's log or a sample folder, for eps/eps_c in the "
+                      "title (default: the logs in the atom dump's folder)")
+    add_type_options(snap, "with --cracks: ")
     snap.set_defaults(func=cmd_snapshot)
 
     cut = sub.add_parser("cuts", help="how many intact springs hold the ply together across "
@@ -230,6 +244,7 @@ def build_parser():
                      help="half width of the band a cut may wander in (default 0.35 t)")
     cut.add_argument("--pitch", type=float, default=None, help="step of the positions (default 1)")
     cut.add_argument("--csv", help="also write the profile: x and the holding fraction")
+    add_type_options(cut)
     cut.set_defaults(func=cmd_cuts)
 
     static = sub.add_parser("quasistatic", help="the quasi-static limit of a run of "
@@ -290,6 +305,9 @@ def main(argv=None):
     elif extra:
         parser.error(f"unrecognized arguments: {' '.join(extra)}")
     try:
+        if args.command in FIGURES:
+            import matplotlib
+            matplotlib.use("Agg")
         return args.func(args)
     except BrokenPipeError:
         # the reader of the output stopped (| head): what it read is what it wanted; stdout to

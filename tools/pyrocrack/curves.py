@@ -227,20 +227,50 @@ def average_ensemble(tables, label, x, ys):
                           len(getattr(tables, "unfinished", ())))
 
 
-def plot_ensembles(ensembles, x, ys, temperature=None, title=DEFAULT_TITLE):
-    """One panel per y: each ensemble's mean as a line, its standard error as a band.
-    temperature: (eps, T) of read_temperature, drawn as a top axis (x must be eps)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+def panel_grid(count):
+    """(rows, columns) of the panels of `count` quantities: one row up to 3, 2 x 2 for 4, then
+    rows of 3."""
+    columns = count if count <= 3 else 2 if count == 4 else 3
+    return -(-count // columns), columns
 
-    figure, panels = plt.subplots(1, len(ys), figsize=(5.0 * len(ys), 4.2), squeeze=False)
-    for y, axes in zip(ys, panels[0]):
+
+BAND_TEXT = r"line: mean over the seeds; band: mean $\pm$ its standard error"
+
+
+def plot_ensembles(ensembles, x, ys, temperature=None, title=DEFAULT_TITLE):
+    """A Figure of one panel per y (in a grid: 2 x 2 for four), each with its own y label: each
+    ensemble's mean as a line, its standard error as a band; below the panels one legend
+    naming the ensembles (line and band) and saying what line and band are; the title wrapped
+    to the figure's width. temperature: (eps, T) of read_temperature, drawn as a top axis (x
+    must be eps). A plotting function: matplotlib's Figure without pyplot, so no backend is
+    chosen here."""
+    import textwrap
+
+    from matplotlib.figure import Figure
+    from matplotlib.legend_handler import HandlerTuple
+    from matplotlib.patches import Patch
+
+    rows, columns = panel_grid(len(ys))
+    width = max(6.4, 4.8 * columns)
+    lines = []
+    for paragraph in (title or "").split("\n"):
+        lines += textwrap.wrap(paragraph, width=int(11 * width), break_on_hyphens=False) or [""]
+    title_height = 0.22 * len(lines) + 0.15 if title else 0.0
+    legend_height = 0.25 * (-(-len(ensembles) // 2) + 1) + 0.2
+    height = 3.6 * rows + title_height + legend_height
+    figure = Figure(figsize=(width, height))
+    panels = figure.subplots(rows, columns, squeeze=False).ravel()
+    for axes in panels[len(ys):]:
+        axes.remove()
+    handles = []
+    for y, axes in zip(ys, panels):
         for ensemble in ensembles:
             mean, error = ensemble.mean[y], ensemble.error[y]
             line, = axes.plot(ensemble.x, mean, label=ensemble.legend())
-            axes.fill_between(ensemble.x, mean - error, mean + error, color=line.get_color(),
-                              alpha=0.25, linewidth=0)
+            band = axes.fill_between(ensemble.x, mean - error, mean + error,
+                                     color=line.get_color(), alpha=0.25, linewidth=0)
+            if axes is panels[0]:
+                handles.append((Patch(color=line.get_color(), alpha=0.25, linewidth=0), line))
         # no margin on x: a temperature axis must not reach beyond the data
         axes.set_xlim(min(e.x[0] for e in ensembles), max(e.x[-1] for e in ensembles))
         axes.set_xlabel(axis_label(x))
@@ -248,10 +278,13 @@ def plot_ensembles(ensembles, x, ys, temperature=None, title=DEFAULT_TITLE):
         axes.grid(alpha=0.3)
         if temperature is not None:
             add_temperature_axis(axes, *temperature)
-    panels[0][0].legend()
+    figure.legend(handles=handles, labels=[e.legend() for e in ensembles], loc="lower center",
+                  ncol=min(2, len(ensembles)), frameon=False, bbox_to_anchor=(0.5, 0.0),
+                  title=BAND_TEXT, title_fontsize=9, handler_map={tuple: HandlerTuple(ndivide=1)})
     if title:
-        figure.suptitle(title)
-    figure.tight_layout()
+        figure.suptitle("\n".join(lines), y=1 - 0.08 / height, va="top")
+    # tight_layout keeps the panels below the suptitle itself
+    figure.tight_layout(rect=(0, legend_height / height, 1, 1))
     return figure
 
 

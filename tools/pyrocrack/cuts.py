@@ -16,16 +16,16 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import maximum_flow
 
 from . import InputError, dump
-from .snapshot import MATRIX, MATRIX_BROKEN, boundary_rows, columns
+from .lattice import FLAGSHIP, boundary_rows, columns, intact_matrix, ply_atoms
 
 
-def holding_profile(positions, pairs, kind, xs, half_width):
-    """Least number of intact matrix springs holding the interior together across each x in xs."""
-    ply = np.zeros(len(positions), dtype=bool)
-    ply[pairs[np.isin(kind, (MATRIX, MATRIX_BROKEN))].ravel()] = True
-    intact = pairs[kind == MATRIX]
+def holding_profile(positions, pairs, kind, xs, half_width, types=FLAGSHIP):
+    """Least number of intact matrix springs holding the interior together across each x in xs.
+    types: the deck's lattice.BondTypes."""
+    ply = ply_atoms(len(positions), pairs, kind, types)
+    intact = intact_matrix(pairs, kind, types)
     spacing = np.linalg.norm(positions[intact[:, 1]] - positions[intact[:, 0]], axis=1).mean()
-    rows, _, _ = boundary_rows(positions, pairs, kind, ply, spacing)
+    rows, _, _ = boundary_rows(positions, pairs, kind, ply, spacing, types)
     interior = ply & ~rows
     springs = intact[interior[intact[:, 0]] & interior[intact[:, 1]]]
     nodes = np.flatnonzero(interior)
@@ -67,9 +67,10 @@ def crack_bands(xs, profile, fraction):
     return bands
 
 
-def analyse(atom_dump, bond_dump, step=None, half_width=None, pitch=None):
+def analyse(atom_dump, bond_dump, step=None, half_width=None, pitch=None, types=FLAGSHIP):
     """The timestep, the positions, the holding springs as a fraction of those of the same
-    lattice with no spring broken, and the ply's thickness and length, for one snapshot."""
+    lattice with no spring broken, and the ply's thickness and length, for one snapshot.
+    types: the deck's lattice.BondTypes."""
     atoms = dump.snapshot_at(atom_dump, step)
     bonds = dump.snapshot_at(bond_dump, atoms[0])
     atom = columns(atom_dump, atoms, ["id", "x", "y"])
@@ -78,8 +79,10 @@ def analyse(atom_dump, bond_dump, step=None, half_width=None, pitch=None):
     positions = np.full((ids.max() + 1, 2), np.nan)
     positions[ids] = np.column_stack([atom["x"], atom["y"]])
     pairs = np.column_stack([bond["batom1"], bond["batom2"]]).astype(int)
-    ply = np.zeros(len(positions), dtype=bool)
-    ply[pairs[np.isin(bond["btype"], (MATRIX, MATRIX_BROKEN))].ravel()] = True
+    ply = ply_atoms(len(positions), pairs, bond["btype"], types)
+    if not ply.any():
+        raise InputError(f"{bond_dump}: no matrix springs (btype "
+                         f"{' '.join(map(str, types.matrix_all))}; other types: --matrix)")
     px, py = positions[ply, 0], positions[ply, 1]
     thickness = py.max() - py.min()
     half_width = 0.35 * thickness if half_width is None else half_width
@@ -90,7 +93,7 @@ def analyse(atom_dump, bond_dump, step=None, half_width=None, pitch=None):
         raise InputError(f"the half width must be above 0, not {half_width:g}")
     # from half a pitch inside the ends, so that each cut has fibres on both sides
     xs = np.arange(px.min() + half_width + 0.5 * pitch, px.max() - half_width, pitch)
-    profile, _ = holding_profile(positions, pairs, bond["btype"], xs, half_width)
-    undamaged = np.where(bond["btype"] == MATRIX_BROKEN, MATRIX, bond["btype"])
-    reference, _ = holding_profile(positions, pairs, undamaged, xs, half_width)
+    profile, _ = holding_profile(positions, pairs, bond["btype"], xs, half_width, types)
+    reference, _ = holding_profile(positions, pairs, types.intact_of(bond["btype"]), xs,
+                                   half_width, types)
     return atoms[0], xs, profile / reference, thickness, px.max() - px.min()

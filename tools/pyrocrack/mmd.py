@@ -329,19 +329,20 @@ X_LABELS = {"strain": r"misfit strain $\varepsilon/\varepsilon_c$ (dimensionless
             "temperature": "temperature $T$ (K)"}
 
 
-def plot_crack_density(curves, x, eps_c, title, path):
-    """Per outer-ply choice (a row): (a) N_seg t/l, a dot where delamination starts, and (b) the
-    delaminated fraction (d1 + d2)/(2a) of the interface, against strain or temperature, one
-    colour per 90° ply thickness."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+def plot_crack_density(curves, x, eps_c, title):
+    """A Figure, per outer-ply choice (a row): (a) N_seg t/l, a dot where delamination starts,
+    and (b) the delaminated fraction (d1 + d2)/(2a) of the interface, against strain or
+    temperature, one colour per 90° ply thickness. (matplotlib's Figure without pyplot: no
+    backend is chosen here.)"""
+    from matplotlib import colormaps
+    from matplotlib.figure import Figure
 
     families = list(dict.fromkeys(c.outer for c in curves))
-    figure, panels = plt.subplots(len(families), 2, figsize=(11.0, 0.6 + 3.9 * len(families)),
-                                  squeeze=False)
+    figure = Figure(figsize=(11.0, 0.6 + 3.9 * len(families)))
+    panels = figure.subplots(len(families), 2, squeeze=False)
     thicknesses = sorted({c.t_mm for c in curves})
-    colour_of = dict(zip(thicknesses, plt.cm.viridis(np.linspace(0.0, 0.85, len(thicknesses)))))
+    colour_of = dict(zip(thicknesses,
+                         colormaps["viridis"](np.linspace(0.0, 0.85, len(thicknesses)))))
     letters = iter("abcdefghijklmnopqrstuvwxyz")
     for outer, (left, right) in zip(families, panels):
         for c in (c for c in curves if c.outer == outer):
@@ -365,18 +366,16 @@ def plot_crack_density(curves, x, eps_c, title, path):
             axes.legend(fontsize=8, title="90° ply thickness", title_fontsize=8, loc=corner)
     figure.suptitle(title, fontsize=9)
     figure.tight_layout()
-    figure.savefig(path, dpi=150)
-    plt.close(figure)
+    return figure
 
 
-def plot_saturation(curves, x, eps_c, title, path):
-    """(a) the segment ratio at saturation against the 90° ply thickness, (b) the onsets of
-    segmentation and delamination: the paper's Fig. 3dplot."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+def plot_saturation(curves, x, eps_c, title):
+    """A Figure of (a) the segment ratio at saturation against the 90° ply thickness, (b) the
+    onsets of segmentation and delamination: the paper's Fig. 3dplot."""
+    from matplotlib.figure import Figure
 
-    figure, (left, right) = plt.subplots(1, 2, figsize=(10.5, 4.2))
+    figure = Figure(figsize=(10.5, 4.2))
+    left, right = figure.subplots(1, 2)
     for outer in dict.fromkeys(c.outer for c in curves):
         mine = sorted((c for c in curves if c.outer == outer), key=lambda c: c.t_mm)
         t = [c.t_mm for c in mine]
@@ -402,8 +401,7 @@ def plot_saturation(curves, x, eps_c, title, path):
     left.set_ylim(bottom=0.0, top=1.15 * np.nanmax([c.saturation or 0.0 for c in curves] + [0.1]))
     figure.suptitle(title, fontsize=9)
     figure.tight_layout()
-    figure.savefig(path, dpi=150)
-    plt.close(figure)
+    return figure
 
 
 def outer_choices(lambdas, t2s):
@@ -449,10 +447,10 @@ def command(args):
         write_csv(args.csv, curves, eps_c)
         print(f"wrote {args.csv}")
     if args.png:
-        plot_crack_density(curves, x, eps_c, title, args.png)
+        plot_crack_density(curves, x, eps_c, title).savefig(args.png, dpi=150)
         print(f"wrote {args.png}")
     if args.saturation_png:
-        plot_saturation(curves, x, eps_c, title, args.saturation_png)
+        plot_saturation(curves, x, eps_c, title).savefig(args.saturation_png, dpi=150)
         print(f"wrote {args.saturation_png}")
     return 0
 

@@ -23,9 +23,9 @@ from scipy.sparse import coo_matrix, identity
 from scipy.sparse.linalg import splu
 
 from . import InputError, crack_reference, dump, logfile, read_lines, sample
-from .snapshot import INTERFACE, INTERFACE_BROKEN, MATRIX, MATRIX_BROKEN, columns
+from .lattice import (BOTTOM_BAR, INTERFACE, INTERFACE_BROKEN, LEFT_BAR, MATRIX, MATRIX_BROKEN,
+                      PLY, RIGHT_BAR, TOP_BAR, columns)
 
-PLY, BOTTOM_BAR, TOP_BAR, LEFT_BAR, RIGHT_BAR = 1, 2, 3, 4, 5
 MOVING_BARS = (TOP_BAR, LEFT_BAR, RIGHT_BAR)
 ROW = math.sqrt(3.0) / 2.0
 

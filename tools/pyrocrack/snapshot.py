@@ -1,13 +1,15 @@
 """Snapshots of a lattice: fibres coloured by a per-atom column (e.g. the crack they border), or
-every broken spring drawn as a crack segment (from the deck's dumps of cracks and bonds)."""
+every broken spring drawn as a crack segment (from the deck's dumps of cracks and bonds).
+A plotting module: the figures are matplotlib Figures (no pyplot, no backend chosen here:
+the command line chooses it), returned for the caller to save or inspect."""
 import math
+import pathlib
 
 import numpy as np
 
-from . import InputError, dump
-
-# bond types of examples/pyrolysis/in.pyrolysis
-MATRIX, MATRIX_BROKEN, INTERFACE, INTERFACE_BROKEN = 1, 2, 3, 4
+from . import InputError, dump, logfile, sample
+from .lattice import (FLAGSHIP, INTERFACE, INTERFACE_BROKEN, MATRIX, MATRIX_BROKEN,  # noqa: F401
+                      boundary_rows, columns, intact_matrix, ply_atoms)
 
 # kinds of broken springs, in drawing order (the last on top): colour, legend text
 KINDS = {
@@ -24,53 +26,6 @@ def legend_text(text, springs, cracks):
                        c="" if cracks == 1 else "s")
 
 
-def render(atom_dump, png, color="", step=None, size=1.0):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    snapshot = dump.snapshot_at(atom_dump, step)
-    timestep = snapshot[0]
-    atom = columns(atom_dump, snapshot, ["x", "y"] + ([color] if color else []))
-    x, y = atom["x"], atom["y"]
-    width = max(np.ptp(x), 1.0)
-    height = max(np.ptp(y), 1.0)
-    figure, axes = plt.subplots(figsize=(min(40, max(6, width / height * 3)), 3.5))
-    if color:
-        value = atom[color]
-        background = value == 0
-        axes.scatter(x[background], y[background], s=size, c="0.8", linewidths=0)
-        ids = np.unique(value[~background])
-        # neighbouring cracks get distant colours
-        shuffled = np.random.default_rng(1).permutation(len(ids)) if len(ids) else ids
-        index = {v: shuffled[i] for i, v in enumerate(ids)}
-        colours = [index[v] for v in value[~background]]
-        axes.scatter(x[~background], y[~background], s=4 * size, c=colours, cmap="tab20",
-                     linewidths=0)
-    else:
-        axes.scatter(x, y, s=size, c="0.3", linewidths=0)
-    axes.set_aspect("equal")
-    axes.set_title(f"step {timestep}")
-    axes.set_xlabel("x")
-    axes.set_ylabel("y")
-    figure.tight_layout()
-    figure.savefig(png, dpi=150)
-    plt.close(figure)
-    return timestep
-
-
-def columns(path, snapshot, names):
-    """{name: column} of a snapshot; InputError naming the dump if one is missing."""
-    _, have, data = snapshot
-    missing = [n for n in names if n not in have]
-    if missing:
-        # a dump local in place of the atom dump is the likely mistake: say what is needed
-        atoms = " (an atom dump: dump custom ... id x y)" if "x" in missing else ""
-        raise InputError(f"{path}: no column {', '.join(missing)}{atoms} (have: "
-                         f"{' '.join(have) or 'none'})")
-    return {n: data[:, have.index(n)] for n in names}
-
-
 def crack_segments(positions, pairs, length):
     """Segments of `length` through each spring's midpoint, perpendicular to it: with length
     s/sqrt(3) they join the centres of the two triangles sharing the spring, so the segments of
@@ -82,40 +37,21 @@ def crack_segments(positions, pairs, length):
     return np.stack([middle - half, middle + half], axis=1)
 
 
-def boundary_rows(positions, pairs, kind, ply, spacing):
-    """Which atoms are the ply's top and bottom rows, and the interface springs (ply atom first)
-    with their mask among all springs."""
-    # the beams keep their x, so the beam atoms over the ply's x range are those of the top and
-    # bottom beams, and the ply atoms bonded to them are the top and bottom rows, corners
-    # included (compute crack/cluster's top and bottom)
-    interface_kind = np.isin(kind, (INTERFACE, INTERFACE_BROKEN))
-    interface = pairs[interface_kind]
-    interface = np.where(ply[interface[:, :1]], interface, interface[:, ::-1])
-    ply_x = positions[ply, 0]
-    beam_x = positions[interface[:, 1], 0]
-    over_ply = (beam_x > ply_x.min() - 0.25 * spacing) & (beam_x < ply_x.max() + 0.25 * spacing)
-    top_or_bottom = np.zeros(len(positions), dtype=bool)
-    top_or_bottom[interface[over_ply, 0]] = True
-    return top_or_bottom, interface, interface_kind
-
-
-def broken_springs(positions, cracks, bonds):
+def broken_springs(positions, cracks, bonds, types=FLAGSHIP):
     """Atom-ID pairs of the broken springs of each kind with their crack counts, the mean intact
     matrix spring length s, and which atoms are the ply's (by atom ID).
-    cracks, bonds: columns of the crack and bond dumps."""
+    cracks, bonds: columns of the crack and bond dumps; types: lattice.BondTypes."""
     pairs = np.column_stack([bonds["batom1"], bonds["batom2"]]).astype(int)
     kind = bonds["btype"]
     if pairs.size and (pairs.max() >= len(positions) or np.isnan(positions[pairs]).any()):
         raise InputError("the bond dump has atoms that the atom dump lacks (another run?)")
-    ply = np.zeros(len(positions), dtype=bool)
-    ply[pairs[np.isin(kind, (MATRIX, MATRIX_BROKEN))].ravel()] = True
-    intact = pairs[kind == MATRIX]
-    if not len(intact):
-        raise InputError(f"the bond dump has no intact matrix springs (btype {MATRIX})")
+    ply = ply_atoms(len(positions), pairs, kind, types)
+    intact = intact_matrix(pairs, kind, types)
     spacing = np.linalg.norm(positions[intact[:, 1]] - positions[intact[:, 0]], axis=1).mean()
 
-    top_or_bottom, interface, interface_kind = boundary_rows(positions, pairs, kind, ply, spacing)
-    broken_interface = interface[kind[interface_kind] == INTERFACE_BROKEN]
+    top_or_bottom, interface, interface_kind = boundary_rows(positions, pairs, kind, ply, spacing,
+                                                             types)
+    broken_interface = interface[np.isin(kind[interface_kind], types.interface_broken)]
     delaminated = top_or_bottom[broken_interface[:, 0]]
 
     crack_pairs = np.column_stack([cracks["atom1"], cracks["atom2"]]).astype(int)
@@ -172,25 +108,160 @@ def relief_bands(profile_path, step):
 
 
 def strain_at(log, step):
-    """eps/eps_c at `step` from a deck's log (between two thermo rows, in proportion: the deck
-    loads linearly), None if its thermo has no eps/eps_c around that step."""
-    from . import logfile
-    for run in logfile.read_thermo(log):
-        steps = run["Step"]
-        if "eps/eps_c" in run and steps[0] <= step <= steps[-1]:
+    """eps/eps_c at `step` from a deck's log, or from a sample folder's record (its logs joined),
+    between two thermo rows in proportion (the deck loads linearly); None if no thermo table
+    with eps/eps_c spans that step."""
+    runs = [sample.read_record(log)] if pathlib.Path(log).is_dir() else logfile.read_thermo(log)
+    for run in runs:
+        steps = run.get("Step", [])
+        if "eps/eps_c" in run and len(steps) and steps[0] <= step <= steps[-1]:
             return float(np.interp(step, steps, run["eps/eps_c"]))
     return None
 
 
-def render_cracks(atom_dump, crack_dump, bond_dump, png, step=None, strips=None, profile=None,
-                  log=None):
-    """Draw the broken springs of one timestep as crack segments over faint fibres, and with the
-    deck's profile file the segmentation cracks by relief as red bands across the ply; with its
-    log the title gives eps/eps_c. Returns the timestep and {kind: (springs, cracks)} (and
-    "relief": (0, cracks) with a profile)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+def when(step, log, atom_dump):
+    """The time of a snapshot for its title: eps/eps_c and the step, from `log` (a log or a
+    sample folder) or, when None, from the logs in the dump's folder (a sample folder or a run
+    by hand); the step alone when neither has eps/eps_c at that step."""
+    strain = None
+    if log is not None:
+        strain = strain_at(log, step)
+    elif sample.logs(pathlib.Path(atom_dump).parent):
+        try:
+            strain = strain_at(pathlib.Path(atom_dump).parent, step)
+        except InputError:    # a log of something else next to the dump: the step will do
+            strain = None
+    if strain is None:
+        return f"step {step}"
+    return rf"$\varepsilon^m/\varepsilon_c$ = {strain:.2f} (step {step})"
+
+
+def strip_figure(xlo, xhi, ylo, yhi, count, head):
+    """A Figure of `count` stacked strips of the range [xlo, xhi] x [ylo, yhi], each an axes of
+    the data's aspect ratio exactly, 11 inches wide, with `head` inches above them for the title
+    and the key. Returns the figure, the strips' axes, points per length unit and the figure's
+    height in inches."""
+    from matplotlib.figure import Figure
+
+    strip_width = (xhi - xlo) / count
+    left, axes_width, right = 0.8, 11.0, 0.3
+    above, below, foot = 0.3 if count > 1 else 0.1, 0.35, 0.35
+    strip_height = axes_width * (yhi - ylo) / strip_width
+    width = left + axes_width + right
+    height = head + count * (above + strip_height + below) + foot
+    figure = Figure(figsize=(width, height))
+    strips = []
+    for k in range(count):
+        bottom = height - head - (k + 1) * (above + strip_height + below) + below
+        axes = figure.add_axes([left / width, bottom / height, axes_width / width,
+                                strip_height / height])
+        low = xlo + k * strip_width
+        axes.set_xlim(low, low + strip_width)
+        axes.set_ylim(ylo, yhi)
+        axes.set_aspect("equal")
+        axes.set_ylabel("y")
+        if count > 1:
+            axes.set_title(f"x = {low:.0f} to {low + strip_width:.0f}", loc="left", fontsize=9,
+                           pad=3)
+        strips.append(axes)
+    strips[-1].set_xlabel("x (length units of the deck)")
+    return figure, strips, axes_width * 72.0 / strip_width, height
+
+
+def head_texts(figure, height, title, handles, ncol=3):
+    """The title and the key (a legend of `handles`) above the strips."""
+    figure.suptitle(title, y=1 - 0.15 / height)
+    if handles:
+        figure.legend(handles=handles, loc="upper center", ncol=ncol, fontsize=9,
+                      frameon=False, bbox_to_anchor=(0.5, 1 - 0.45 / height))
+
+
+def colour_groups(value, name):
+    """How render colours a per-atom column: [(mask, colours, key text)] and, for a column of
+    fractional values, (low, high) for a colour bar (else None). 0 is grey; a column of
+    whole numbers (crack IDs) gets one colour of tab20 per value, neighbouring IDs far apart."""
+    from matplotlib import colormaps
+
+    zero = value == 0
+    groups = [(zero, "0.8", f"{name} = 0: {zero.sum()} atoms")] if zero.any() else []
+    ids = np.unique(value[~zero])
+    if not len(ids):
+        return groups, None
+    if np.all(ids == np.round(ids)):
+        shuffled = np.random.default_rng(1).permutation(len(ids))
+        palette = colormaps["tab20"]
+        index = dict(zip(ids, shuffled))
+        if len(ids) <= 6:
+            groups += [(value == v, [palette(index[v] % 20)], f"{name} = {v:g}: "
+                        f"{(value == v).sum()} atoms") for v in ids]
+        else:
+            colours = [palette(index[v] % 20) for v in value[~zero]]
+            groups.append((~zero, colours, f"{name} ≠ 0: {(~zero).sum()} atoms, one colour per "
+                           f"value ({len(ids)} values)"))
+        return groups, None
+    groups.append((~zero, value[~zero], f"{name} ≠ 0 (colour bar)"))
+    return groups, (float(ids.min()), float(ids.max()))
+
+
+def render(atom_dump, color="", step=None, log=None, strips=None):
+    """Figure of one snapshot of an atom dump (columns x y; type if it has it) in stacked strips
+    as render_cracks draws them: each atom a dot of 0.6 lattice spacings, coloured by the
+    per-atom column `color` (0 grey; e.g. the flagship's crack ID) or else by atom type, with a
+    key; the title gives eps/eps_c when `log` (or the dump's folder) has it. Returns the
+    timestep and the Figure."""
+    from matplotlib.lines import Line2D
+
+    snapshot = dump.snapshot_at(atom_dump, step)
+    timestep = snapshot[0]
+    by_type = not color and "type" in snapshot[1]
+    atom = columns(atom_dump, snapshot, ["x", "y"] + ([color] if color else [])
+                   + (["type"] if by_type else []))
+    x, y = atom["x"], atom["y"]
+    area = max(np.ptp(x), 1.0) * max(np.ptp(y), 1.0)
+    # the spacing of a triangular lattice of as many sites in the box the atoms fill
+    spacing = math.sqrt(2.0 * area / (math.sqrt(3.0) * len(x)))
+    xlo, xhi, ylo, yhi = x.min() - spacing, x.max() + spacing, y.min() - spacing, y.max() + spacing
+    count = strips or strip_count(xhi - xlo, yhi - ylo)
+    if color:
+        groups, bar = colour_groups(atom[color], color)
+    elif by_type:
+        from matplotlib import colormaps
+        kinds = np.unique(atom["type"])
+        groups = [(atom["type"] == t, [colormaps["tab10"](i % 10)],
+                   f"atom type {t:g}: {(atom['type'] == t).sum()} atoms")
+                  for i, t in enumerate(kinds)]
+        bar = None
+    else:
+        groups, bar = [(np.ones(len(x), dtype=bool), "0.3", f"atoms: {len(x)}")], None
+    figure, strips, scale, height = strip_figure(xlo, xhi, ylo, yhi, count,
+                                                 1.6 if bar else 1.1)
+    dot = (0.6 * spacing * scale) ** 2
+    mappable = None
+    for axes in strips:
+        for mask, colours, _ in groups:
+            if bar is not None and not isinstance(colours, (str, list)):
+                mappable = axes.scatter(x[mask], y[mask], s=dot, c=colours, cmap="viridis",
+                                        vmin=bar[0], vmax=bar[1], linewidths=0)
+            else:
+                axes.scatter(x[mask], y[mask], s=dot, c=colours, linewidths=0)
+    handles = [Line2D([], [], color=c if isinstance(c, str) else c[0], marker="o",
+                      linestyle="", label=text)
+               for _, c, text in groups if isinstance(c, (str, list))]
+    title = f"{pathlib.Path(atom_dump).name} at {when(timestep, log, atom_dump)}"
+    head_texts(figure, height, title + (f", coloured by {color}" if color else ""), handles)
+    if mappable is not None:
+        bar_axes = figure.add_axes([0.3, 1 - 1.05 / height, 0.4, 0.12 / height])
+        figure.colorbar(mappable, cax=bar_axes, orientation="horizontal", label=color)
+    return timestep, figure
+
+
+def render_cracks(atom_dump, crack_dump, bond_dump, step=None, strips=None, profile=None,
+                  log=None, types=FLAGSHIP):
+    """Figure of the broken springs of one timestep drawn as crack segments over faint fibres,
+    and with the deck's profile file the segmentation cracks by relief as red bands across the
+    ply; the title gives eps/eps_c when `log` (or the dump's folder) has it. types: the deck's
+    lattice.BondTypes. Returns the timestep, {kind: (springs, cracks)} (and "relief":
+    (0, cracks) with a profile) and the Figure."""
     from matplotlib.collections import LineCollection
     from matplotlib.lines import Line2D
 
@@ -205,7 +276,7 @@ def render_cracks(atom_dump, crack_dump, bond_dump, png, step=None, strips=None,
     found, spacing, ply = broken_springs(
         positions,
         columns(crack_dump, crack_snapshot, ["atom1", "atom2", "crack", "segmentation"]),
-        columns(bond_dump, bond_snapshot, ["batom1", "batom2", "btype"]))
+        columns(bond_dump, bond_snapshot, ["batom1", "batom2", "btype"]), types)
     segments = {k: crack_segments(positions, pairs, spacing / math.sqrt(3.0))
                 for k, (pairs, _) in found.items()}
     bands = relief_bands(profile, timestep) if profile else []
@@ -214,24 +285,12 @@ def render_cracks(atom_dump, crack_dump, bond_dump, png, step=None, strips=None,
     xlo, xhi = atom["x"].min() - spacing, atom["x"].max() + spacing
     ylo, yhi = atom["y"].min() - spacing, atom["y"].max() + spacing
     count = strips or strip_count(xhi - xlo, yhi - ylo)
-    strip_width = (xhi - xlo) / count
-    # the layout in inches, so that each strip's axes has the data's aspect ratio exactly
-    left, axes_width, right = 0.8, 11.0, 0.3
-    head, above, below, foot = 1.1, 0.3 if count > 1 else 0.1, 0.35, 0.35
-    strip_height = axes_width * (yhi - ylo) / strip_width
-    width = left + axes_width + right
-    height = head + count * (above + strip_height + below) + foot
-    figure = plt.figure(figsize=(width, height))
-    scale = axes_width * 72.0 / strip_width    # points per length unit
+    figure, panels, scale, height = strip_figure(xlo, xhi, ylo, yhi, count, 1.1)
     dot_size = (0.35 * spacing * scale) ** 2
     line_width = min(max(0.15 * scale, 1.0), 2.5)
-    for k in range(count):
-        bottom = height - head - (k + 1) * (above + strip_height + below) + below
-        axes = figure.add_axes([left / width, bottom / height, axes_width / width,
-                                strip_height / height])
-        low = xlo + k * strip_width
-        ply_y = atom["y"][fibre]
-        middle = 0.5 * (ply_y.min() + ply_y.max())
+    ply_y = atom["y"][fibre]
+    middle = 0.5 * (ply_y.min() + ply_y.max())
+    for axes in panels:
         for a, b, slope, _ in bands:
             # the band along the cut the crack was counted on, from interface to interface
             ys = np.array([ylo, ylo, yhi, yhi])
@@ -243,15 +302,7 @@ def render_cracks(atom_dump, crack_dump, bond_dump, png, step=None, strips=None,
         axes.scatter(atom["x"][beam], atom["y"][beam], s=dot_size, c="0.45", linewidths=0)
         for kind, (colour, _) in KINDS.items():
             axes.add_collection(LineCollection(segments[kind], colors=colour,
-                                               linewidths=line_width))
-        axes.set_xlim(low, low + strip_width)
-        axes.set_ylim(ylo, yhi)
-        axes.set_aspect("equal")
-        axes.set_ylabel("y")
-        if count > 1:
-            axes.set_title(f"x = {low:.0f} to {low + strip_width:.0f}", loc="left", fontsize=9,
-                           pad=3)
-    axes.set_xlabel("x (length units of the deck)")
+                                               linewidths=line_width, label=kind))
     counts = {k: (len(pairs), cracks) for k, (pairs, cracks) in found.items()}
     handles = [Line2D([], [], color=colour, linewidth=2.5, label=legend_text(text, *counts[k]))
                for k, (colour, text) in reversed(KINDS.items())]
@@ -262,13 +313,7 @@ def render_cracks(atom_dump, crack_dump, bond_dump, png, step=None, strips=None,
                                  label=RELIEF[1].format(cracks=cracks)))
     handles += [Line2D([], [], color=c, marker="o", linestyle="", label=text)
                 for c, text in (("0.82", "fibres of the ply"), ("0.45", "rigid beams"))]
-    strain = strain_at(log, timestep) if log else None
-    when = f"ε^m/ε_c = {strain:.2f} (step {timestep})" if strain is not None else f"step {timestep}"
-    figure.suptitle(f"Broken springs at {when} (mean intact spring length "
-                    f"s = {spacing:.3g}; crack segments of length s/$\\sqrt{{3}}$)",
-                    y=1 - 0.15 / height)
-    figure.legend(handles=handles, loc="upper center", ncol=3, fontsize=9, frameon=False,
-                  bbox_to_anchor=(0.5, 1 - 0.45 / height))
-    figure.savefig(png, dpi=200)
-    plt.close(figure)
-    return timestep, counts
+    head_texts(figure, height, f"Broken springs at {when(timestep, log, atom_dump)} (mean intact "
+               f"spring length s = {spacing:.3g}; crack segments of length s/$\\sqrt{{3}}$)",
+               handles)
+    return timestep, counts, figure

@@ -32,3 +32,30 @@ def test_mmd_thickness_default_is_not_extended():
     args = cli.build_parser().parse_args(["mmd", "--thickness", "0.2"])
     assert args.thickness == [0.2]
     assert cli.build_parser().parse_args(["mmd"]).thickness is None
+
+
+def test_only_the_command_line_chooses_the_backend(tmp_path, monkeypatch):
+    """issue 20, item 18: the plotting functions called matplotlib.use("Agg"), switching the
+    backend of whoever imports them (a notebook's). Only cli.main chooses it now."""
+    import matplotlib
+    import numpy as np
+
+    from pyrocrack import curves, mmd, snapshot
+    chosen = []
+    monkeypatch.setattr(matplotlib, "use", lambda *args, **kwargs: chosen.append(args))
+    ensemble = curves.EnsembleCurves("m", 2, np.arange(3.0), {"y": np.arange(3.0)},
+                                     {"y": np.zeros(3)})
+    curves.plot_ensembles([ensemble], "x", ["y"])
+    eps_c = mmd.critical_strain(mmd.load_parameters(), None)
+    temperature, misfit = mmd.strain_history(eps_c, 3.0, 20, mmd.DEFAULT_TEMPERATURE_K)
+    curve = mmd.damage_curve(mmd.load_parameters(), 0.2, mmd.OuterPlies(lam=1.0), temperature,
+                             misfit, None)
+    mmd.plot_crack_density([curve], "strain", eps_c, "t")
+    mmd.plot_saturation([curve], "strain", eps_c, "t")
+    atoms = tmp_path / "dump.atoms"
+    atoms.write_text("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff pp\n"
+                     "0 1\n0 1\n-0.5 0.5\nITEM: ATOMS id x y\n1 0 0\n2 1 0\n")
+    snapshot.render(atoms)
+    assert chosen == []
+    assert cli.main(["snapshot", str(atoms), str(tmp_path / "a.png")]) == 0
+    assert chosen == [("Agg",)]

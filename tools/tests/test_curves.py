@@ -80,12 +80,78 @@ def test_figure_has_a_panel_per_quantity_with_labels_and_legend(two_ensembles):
     assert left.get_ylabel() == "$N_{cracks}/N_{bonds}$ (dimensionless)"
     assert right.get_ylabel() == r"$N_{seg}\,t/l$ (dimensionless)"
     assert left.get_xlabel() == r"$\varepsilon^m/\varepsilon_c$ (dimensionless)"
-    assert [t.get_text() for t in left.get_legend().get_texts()] == ["m=2 (n = 3)", "m=4 (n = 1)"]
+    # one legend below the panels, hiding no band, saying what line and band are
+    legend, = figure.legends
+    assert [t.get_text() for t in legend.get_texts()] == ["m=2 (n = 3)", "m=4 (n = 1)"]
+    assert legend.get_title().get_text() == curves.BAND_TEXT
+    assert left.get_legend() is None
     assert left.get_xlim() == (0, 3)
     band = left.collections[0].get_paths()[0].vertices    # m=2: mean +- error at x = 0, 1, 2
     at_two = np.array([4, 8, 3])
     assert band[:, 1].max() == pytest.approx(at_two.mean() + at_two.std(ddof=1) / np.sqrt(3))
     assert band[:, 1].min() == 0
+
+
+@pytest.fixture
+def saved(monkeypatch):
+    """The Figures the commands save, in order (the PNG files are written too)."""
+    from matplotlib.figure import Figure
+    figures, save = [], Figure.savefig
+
+    def savefig(figure, *args, **kwargs):
+        figures.append(figure)
+        return save(figure, *args, **kwargs)
+    monkeypatch.setattr(Figure, "savefig", savefig)
+    return figures
+
+
+def test_average_png_has_a_labelled_panel_per_quantity(two_ensembles, tmp_path, capsys, saved):
+    """issue 20, item 17: average --png had no y label, drew porosity (about 0.015) on the axis
+    of Nseg_t/l, and its legend hid the band without saying what it is."""
+    png = tmp_path / "a.png"
+    assert cli.main(["average", str(two_ensembles[0]), "--x", "eps/eps_c", "--y", "broken/bonds",
+                     "Nseg_t/l", "--png", str(png)]) == 0
+    table = np.loadtxt(capsys.readouterr().out.splitlines()[1:])
+    figure, = saved
+    panels = [a for a in figure.axes if a.get_ylabel()]
+    assert [a.get_ylabel() for a in panels] == [curves.axis_label("broken/bonds"),
+                                                curves.axis_label("Nseg_t/l")]
+    for axes, column in zip(panels, (1, 3)):
+        line, = axes.get_lines()    # one quantity per axes
+        np.testing.assert_allclose(line.get_xdata(), table[:, 0])
+        np.testing.assert_allclose(line.get_ydata(), table[:, column])
+        assert axes.get_xlabel() == curves.axis_label("eps/eps_c")
+        assert len(axes.collections) == 1 and axes.get_legend() is None    # the band, unhidden
+    assert figure.legends[0].get_title().get_text() == curves.BAND_TEXT
+    assert [t.get_text() for t in figure.legends[0].get_texts()] == ["m2 (n = 3)"]
+
+
+def rendered_inside(figure, artist):
+    """Whether a text's drawn extent lies inside the figure's canvas."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    renderer = FigureCanvasAgg(figure).get_renderer()
+    box = artist.get_window_extent(renderer)
+    return box.x0 >= 0 and box.y0 >= 0 and box.x1 <= figure.bbox.width and \
+        box.y1 <= figure.bbox.height
+
+
+def test_four_panels_make_a_grid_and_one_keeps_its_title(two_ensembles):
+    """issue 20, item 17: four --y made one 4000 x 840 row; one --y clipped the title."""
+    tables = curves.load_ensemble(two_ensembles[0])
+    ys = ["eps", "broken/bonds", "Nseg_t/l", "Step"]
+    figure = curves.plot_ensembles([curves.average_ensemble(tables, "m2", "eps/eps_c", ys)],
+                                   "eps/eps_c", ys)
+    corners = {(round(a.get_position().x0, 3), round(a.get_position().y0, 3))
+               for a in figure.axes}
+    assert len({x for x, _ in corners}) == 2 and len({y for _, y in corners}) == 2    # 2 x 2
+    width, height = figure.get_size_inches()
+    assert width / height < 1.5
+    assert curves.panel_grid(3) == (1, 3) and curves.panel_grid(5) == (2, 3)
+    for title in (curves.DEFAULT_TITLE, "a long title " * 12):
+        one = curves.plot_ensembles([curves.average_ensemble(tables, "m2", "eps/eps_c", ["eps"])],
+                                    "eps/eps_c", ["eps"], title=title)
+        assert rendered_inside(one, one._suptitle), title
+        assert not any(rendered_inside(one, a.yaxis.label) is False for a in one.axes)
 
 
 def test_unknown_labels_fall_back_to_the_column_name():
@@ -259,8 +325,7 @@ def test_failed_and_unfinished_samples_are_named_and_left_out(tmp_path, capsys):
     figure = curves.plot_ensembles([curves.average_ensemble(tables, "e", "eps/eps_c",
                                                             ["broken/bonds"])],
                                    "eps/eps_c", ["broken/bonds"])
-    assert [t.get_text() for t in figure.axes[0].get_legend().get_texts()] == [
-        "e (n = 3, 1 unfinished)"]
+    assert [t.get_text() for t in figure.legends[0].get_texts()] == ["e (n = 3, 1 unfinished)"]
     # nothing finished: an error naming them
     for seed in (1, 2):
         write_log(ensemble_folder / f"seed-{seed}" / "log.lammps", [(0, 0, 0, 0, 0)], ended=False)

@@ -79,3 +79,52 @@ def test_command_counts_the_band_of_a_cut_lattice(tmp_path, capsys):
         assert cli.main(["cuts", str(tmp_path / "atoms"), str(tmp_path / "bonds"), option,
                          value]) == 1
         assert "must be above 0" in capsys.readouterr().err
+
+
+def renumbered(kind):
+    """Bond types 1-4 as another deck's 5-8."""
+    return np.asarray(kind) + 4
+
+
+def test_other_bond_types_are_given_as_options(tmp_path, capsys):
+    """issue 20, item 16: cuts and snapshot knew only the flagship's bond types 1-4."""
+    from pyrocrack import cli
+    from pyrocrack.lattice import bond_types
+    from test_snapshot import write_dump
+    positions, pairs, kind = lattice(30, 8, broken_line=14.75)
+    types = bond_types(["5:6"], ["7:8"])
+    want, _ = cuts.holding_profile(positions, pairs, kind, [4.0, 14.75], 2.0)
+    got, _ = cuts.holding_profile(positions, pairs, renumbered(kind), [4.0, 14.75], 2.0, types)
+    assert list(got) == list(want) == [11, 0]
+    ids = [i for i in range(len(positions)) if not np.isnan(positions[i, 0])]
+    write_dump(tmp_path / "atoms", (5,), ["id", "x", "y"],
+               lambda step: [(i, positions[i, 0], positions[i, 1]) for i in ids])
+    write_dump(tmp_path / "bonds", (5,), ["batom1", "batom2", "btype"],
+               lambda step: [(a, b, t) for (a, b), t in zip(pairs, renumbered(kind))], "ENTRIES")
+    command = ["cuts", str(tmp_path / "atoms"), str(tmp_path / "bonds")]
+    assert cli.main(command) == 1
+    assert capsys.readouterr().err == (f"pyrocrack cuts: {tmp_path / 'bonds'}: no matrix "
+                                       "springs (btype 1 2; other types: --matrix)\n")
+    assert cli.main(command + ["--matrix", "5:6", "--interface", "7:8"]) == 0
+    assert capsys.readouterr().out.startswith("step 5: 1 crack bands")
+    for wrong, message in ((["--matrix", "5"], "--matrix takes TYPE:BROKEN_TYPE pairs"),
+                           (["--matrix", "5:5"], "--matrix takes TYPE:BROKEN_TYPE pairs"),
+                           (["--matrix", "5:6", "--interface", "6:8"],
+                            "bond type 6 is given twice")):
+        assert cli.main(command + wrong) == 1
+        error = capsys.readouterr().err
+        assert message in error and error.count("\n") == 1
+
+
+def test_analysis_modules_import_no_plotting():
+    """issue 20, item 16: cuts and quasistatic took their types from snapshot, a plotting
+    module."""
+    import subprocess
+    import sys
+    code = ("import sys; import pyrocrack.cuts, pyrocrack.quasistatic, pyrocrack.curves; "
+            "print(sorted(m for m in sys.modules if m.startswith('matplotlib') "
+            "or m == 'pyrocrack.snapshot'))")
+    tools = str(__import__("pathlib").Path(__file__).resolve().parents[1])
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env={"PYTHONPATH": tools, "PYTHONDONTWRITEBYTECODE": "1"}, check=True)
+    assert out.stdout.strip() == "[]"

@@ -532,3 +532,24 @@ def test_percent_curve_is_read_as_percent(tmp_path):
     path = tmp_path / "p.csv"
     path.write_text("800,0\n900,1.5\n")
     assert mmd.read_strain_curve(path, percent=True)[1][-1] == pytest.approx(0.015)
+
+
+def test_figures_show_a_curve_per_thickness_and_labelled_axes():
+    """issue 20, item 18: the PNG test checked byte counts; this checks what the figures show."""
+    eps_c = mmd.critical_strain(PARAMS, None)
+    temperature, misfit = mmd.strain_history(eps_c, 6.2, 50, mmd.DEFAULT_TEMPERATURE_K)
+    curves = [mmd.damage_curve(PARAMS, t, mmd.OuterPlies(lam=1.0), temperature, misfit, None)
+              for t in (0.1, 0.3)]
+    figure = mmd.plot_crack_density(curves, "strain", eps_c, "title")
+    left, right = figure.axes
+    assert left.get_xlabel() == mmd.X_LABELS["strain"]
+    assert "N_{seg}" in left.get_ylabel() and "delaminated" in right.get_ylabel()
+    density = [line for line in left.get_lines() if line.get_linestyle() == "-"]
+    assert len(density) == 2
+    np.testing.assert_allclose(density[1].get_ydata(), curves[1].nseg_t_over_l)
+    np.testing.assert_allclose(density[1].get_xdata(), curves[1].misfit / eps_c)
+    assert [t.get_text() for t in left.get_legend().get_texts()] == ["t = 0.1 mm", "t = 0.3 mm"]
+    figure = mmd.plot_saturation(curves, "strain", eps_c, "title")
+    saturation = figure.axes[0].get_lines()[0]
+    np.testing.assert_allclose(saturation.get_xdata(), [0.1, 0.3])
+    np.testing.assert_allclose(saturation.get_ydata(), [c.saturation for c in curves])

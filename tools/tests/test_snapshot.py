@@ -93,17 +93,94 @@ def test_segments_cross_the_spring_and_meet_at_triangle_centres():
         assert min(math.dist(end, centre) for end in segment) == pytest.approx(0, abs=1e-12)
 
 
+def drawn_segments(figure):
+    """{kind: segments} of the crack segments drawn in the strips of a crack snapshot."""
+    from matplotlib.collections import LineCollection
+    found = {}
+    for axes in figure.axes:
+        for collection in axes.collections:
+            if isinstance(collection, LineCollection):
+                found.setdefault(collection.get_label(), []).extend(collection.get_segments())
+    return found
+
+
 def test_kinds_of_broken_springs_and_their_counts(dumps, tmp_path):
     paths, seg_springs = dumps
-    png = tmp_path / "cracks.png"
-    step, counts = snapshot.render_cracks(paths["atoms"], paths["cracks"], paths["bonds"], png)
+    step, counts, figure = snapshot.render_cracks(paths["atoms"], paths["cracks"], paths["bonds"])
     assert step == 100
     assert counts == {"segmentation": (seg_springs, 1), "other": (1, 1),
                       "delamination": (3, 0), "ends": (1, 0)}
-    assert png.read_bytes()[:4] == b"\x89PNG"
+    # what the figure shows: each broken spring a segment of its kind's colour, and the key
+    segments = drawn_segments(figure)
+    assert {k: len(v) for k, v in segments.items()} == {k: n for k, (n, _) in counts.items()}
+    for kind, (colour, text) in snapshot.KINDS.items():
+        assert snapshot.legend_text(text, *counts[kind]) in [
+            t.get_text() for t in figure.legends[0].get_texts()]
+    # the segmentation crack's segments cross the cut at x = 2.75
+    middles = np.array([np.mean(s, axis=0) for s in segments["segmentation"]])
+    assert np.all(np.abs(middles[:, 0] - 2.75) < 0.3)
     # at step 0 nothing is broken
-    _, counts = snapshot.render_cracks(paths["atoms"], paths["cracks"], paths["bonds"], png, 0)
+    _, counts, figure = snapshot.render_cracks(paths["atoms"], paths["cracks"], paths["bonds"], 0)
     assert set(counts.values()) == {(0, 0)}
+    assert not any(drawn_segments(figure).values())
+
+
+def test_crack_snapshot_title_gives_the_strain(dumps, tmp_path, capsys):
+    """issue 20, item 17: the title gave the step, not eps/eps_c, unless --log was given; now
+    the logs in the dump's folder (a sample folder, a run by hand) give it by default."""
+    paths, _ = dumps
+    command = [paths["atoms"], paths["cracks"], paths["bonds"]]
+    assert snapshot.render_cracks(*command)[2]._suptitle.get_text().startswith(
+        "Broken springs at step 100 ")
+    (tmp_path / "log.lammps").write_text("LAMMPS (4 Jul 2026)\nStep eps/eps_c\n0 0\n50 1.5\n"
+                                         "150 2.5\nLoop time of 1\n")
+    title = r"$\varepsilon^m/\varepsilon_c$ = 2.00 (step 100)"
+    assert title in snapshot.render_cracks(*command)[2]._suptitle.get_text()
+    other = tmp_path / "other.log"
+    other.write_text("Step eps/eps_c\n0 0\n100 3\n")
+    assert "= 3.00 (step 100)" in snapshot.render_cracks(*command, log=other)[2]._suptitle.get_text()
+    _, figure = snapshot.render(paths["atoms"])
+    assert title in figure._suptitle.get_text()
+
+
+def long_ply(path, nx=200, ny=5):
+    """An atom dump of a triangular ply nx x ny (aspect about 50) with a bar row above and
+    below (types 1 ply, 2 bottom, 3 top) and a crack column of two cracks."""
+    rows = []
+    for r in range(-1, ny + 1):
+        for c in range(nx):
+            kind = 2 if r < 0 else 3 if r == ny else 1
+            crack = 7 if kind == 1 and 50 <= c < 53 else 9 if kind == 1 and 120 <= c < 122 else 0
+            rows.append((len(rows) + 1, kind, c + 0.5 * (r % 2), r * ROW, crack))
+    write_dump(path, (0,), ["id", "type", "x", "y", "crack"], lambda step: rows)
+    return len(rows)
+
+
+def test_plain_snapshot_is_readable_and_has_a_colour_key(tmp_path):
+    """issue 20, item 17: the plain snapshot was a 5010 x 525 canvas of tiny dots without a
+    colour key. Now strips as the crack snapshot, dots of 0.6 spacings, a key."""
+    count = long_ply(tmp_path / "dump.atoms")
+    step, figure = snapshot.render(tmp_path / "dump.atoms")
+    strips = figure.axes
+    assert len(strips) == snapshot.strip_count(201, 7 * ROW) > 1
+    assert figure.get_figwidth() * 200 < 2500    # pixels at the command's dpi
+    for axes in strips:    # each strip in the data's aspect, every atom drawn
+        assert axes.get_aspect() == 1.0
+        assert sum(len(c.get_offsets()) for c in axes.collections) == count
+    # dots about 0.6 lattice spacings across: size in points^2 against points per length unit
+    axes = strips[0]
+    points_per_unit = axes.get_position().width * figure.get_figwidth() * 72 / np.diff(
+        axes.get_xlim())[0]
+    diameter = np.sqrt(axes.collections[0].get_sizes()[0]) / points_per_unit
+    assert 0.4 < diameter < 0.8
+    key = [t.get_text() for t in figure.legends[0].get_texts()]
+    assert key == [f"atom type 1: {5 * 200} atoms", "atom type 2: 200 atoms",
+                   "atom type 3: 200 atoms"]
+    _, figure = snapshot.render(tmp_path / "dump.atoms", color="crack")
+    key = [t.get_text() for t in figure.legends[0].get_texts()]
+    assert key == [f"crack = 0: {count - 5 * 5} atoms", "crack = 7: 15 atoms",
+                   "crack = 9: 10 atoms"]
+    assert figure._suptitle.get_text() == "dump.atoms at step 0, coloured by crack"
 
 
 def test_legend_text():
@@ -143,7 +220,7 @@ def test_missing_column_is_named(dumps, tmp_path):
     paths, _ = dumps
     write_dump(paths["bonds"], (0, 100), ["batom1", "batom2"], lambda s: [], "ENTRIES")
     with pytest.raises(InputError, match="no column btype"):
-        snapshot.render_cracks(paths["atoms"], paths["cracks"], paths["bonds"], tmp_path / "x.png")
+        snapshot.render_cracks(paths["atoms"], paths["cracks"], paths["bonds"])
 
 
 def test_coloured_fibres_stay_the_default(dumps, tmp_path, capsys):
@@ -158,11 +235,11 @@ def test_flagship_deck_counts_agree_with_its_thermo(lmp, tmp_path):
     subprocess.run([lmp, "-in", str(deck), "-var", "nx", "40", "-var", "ny", "8", "-var",
                     "steps", "2000", "-var", "out", "200", "-var", "m", "10", "-log",
                     "log.lammps", "-screen", "none"], cwd=tmp_path, check=True)
-    step, counts = snapshot.render_cracks(tmp_path / "dump.pyrolysis.atoms",
-                                          tmp_path / "dump.pyrolysis.cracks",
-                                          tmp_path / "dump.pyrolysis.bonds", tmp_path / "c.png",
-                                          profile=tmp_path / "profile.pyrolysis",
-                                          log=tmp_path / "log.lammps")
+    step, counts, figure = snapshot.render_cracks(tmp_path / "dump.pyrolysis.atoms",
+                                                  tmp_path / "dump.pyrolysis.cracks",
+                                                  tmp_path / "dump.pyrolysis.bonds",
+                                                  profile=tmp_path / "profile.pyrolysis",
+                                                  log=tmp_path / "log.lammps")
     thermo = curves.thermo_table([tmp_path / "log.lammps"])
     at = list(thermo["Step"]).index(step)
     assert counts["relief"][1] == thermo["Nseg"][at]    # the bands marked are the count
@@ -172,3 +249,28 @@ def test_flagship_deck_counts_agree_with_its_thermo(lmp, tmp_path):
     # the top and bottom rows found from the beams are compute crack/cluster's groups
     delaminated = thermo["delam_top"][at] + thermo["delam_bottom"][at]
     assert counts["delamination"][0] == delaminated > 0
+
+
+def test_crack_snapshot_of_other_bond_types(dumps, tmp_path, capsys):
+    """issue 20, item 16: the flagship's bond types 1-4 were hard-coded; --matrix and
+    --interface give another deck's (here 5-8), as compute crack/cluster's keywords do."""
+    paths, seg_springs = dumps
+    from pyrocrack.lattice import bond_types
+    _, want, _ = snapshot.render_cracks(paths["atoms"], paths["cracks"], paths["bonds"])
+    text = paths["bonds"].read_text().split("ITEM: ENTRIES batom1 batom2 btype\n")
+    renumbered = [text[0]] + ["\n".join(" ".join(line.split()[:2] + [str(int(line.split()[2]) + 4)])
+                                        if len(line.split()) == 3 else line
+                                        for line in part.split("\n")) for part in text[1:]]
+    other = tmp_path / "dump.other"
+    other.write_text("ITEM: ENTRIES batom1 batom2 btype\n".join(renumbered))
+    _, got, _ = snapshot.render_cracks(paths["atoms"], paths["cracks"], other,
+                                       types=bond_types(["5:6"], ["7:8"]))
+    assert got == want and want["segmentation"] == (seg_springs, 1)
+    command = ["snapshot", str(paths["atoms"]), str(tmp_path / "o.png"), "--cracks",
+               str(paths["cracks"]), "--bonds", str(other)]
+    assert cli.main(command) == 1
+    assert "no intact matrix springs (btype 1; other types: --matrix)" in capsys.readouterr().err
+    assert cli.main(command + ["--matrix", "5:6", "--interface", "7:8"]) == 0
+    assert cli.main(["snapshot", str(paths["atoms"]), str(tmp_path / "o.png"), "--matrix",
+                     "5:6"]) == 1
+    assert "go with --cracks" in capsys.readouterr().err

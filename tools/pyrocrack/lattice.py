@@ -1,0 +1,139 @@
+"""What the tools read from a deck's dumps about its lattice: which bond types are matrix and
+interface springs (and the types they break into), which atom types are the ply and the bars,
+a dump's columns, the ply's top and bottom rows. No plotting here: snapshot, cuts and
+quasistatic all use it.
+
+The defaults are the types of examples/pyrolysis/in.pyrolysis; other decks give theirs with the
+commands' --matrix and --interface options (as compute crack/cluster's matrix and interface
+keywords) and quasistatic's --atom-types.
+"""
+import dataclasses
+
+import numpy as np
+
+from . import InputError
+
+# bond types of examples/pyrolysis/in.pyrolysis
+MATRIX, MATRIX_BROKEN, INTERFACE, INTERFACE_BROKEN = 1, 2, 3, 4
+# its atom types: the ply's fibres, the fixed bottom bar and the moving top, left and right bars
+PLY, BOTTOM_BAR, TOP_BAR, LEFT_BAR, RIGHT_BAR = 1, 2, 3, 4, 5
+
+
+@dataclasses.dataclass(frozen=True)
+class BondTypes:
+    """The matrix and interface spring types of a deck, each {intact type: broken type}."""
+    matrix: tuple = ((MATRIX, MATRIX_BROKEN),)
+    interface: tuple = ((INTERFACE, INTERFACE_BROKEN),)
+
+    @property
+    def matrix_intact(self):
+        return tuple(t for t, _ in self.matrix)
+
+    @property
+    def matrix_broken(self):
+        return tuple(b for _, b in self.matrix)
+
+    @property
+    def matrix_all(self):
+        return self.matrix_intact + self.matrix_broken
+
+    @property
+    def interface_intact(self):
+        return tuple(t for t, _ in self.interface)
+
+    @property
+    def interface_broken(self):
+        return tuple(b for _, b in self.interface)
+
+    @property
+    def interface_all(self):
+        return self.interface_intact + self.interface_broken
+
+    def intact_of(self, kind):
+        """The bond types with every broken matrix spring made intact again."""
+        undamaged = np.array(kind, copy=True)
+        for intact, broken in self.matrix:
+            undamaged[np.asarray(kind) == broken] = intact
+        return undamaged
+
+    def describe(self):
+        def pairs(p):
+            return " ".join(f"{t}:{b}" for t, b in p)
+        return f"--matrix {pairs(self.matrix)} --interface {pairs(self.interface)}"
+
+
+FLAGSHIP = BondTypes()
+
+
+def parse_pairs(values, option):
+    """TYPE:BROKEN words of an option (e.g. --matrix 1:2) -> ((1, 2), ...)."""
+    found = []
+    for value in values:
+        intact, colon, broken = str(value).partition(":")
+        try:
+            pair = (int(intact), int(broken))
+        except ValueError:
+            raise InputError(f"{option} takes TYPE:BROKEN_TYPE pairs of bond types, e.g. 1:2, "
+                             f"not {value}") from None
+        if not colon or min(pair) < 1 or pair[0] == pair[1]:
+            raise InputError(f"{option} takes TYPE:BROKEN_TYPE pairs of two bond types from 1 "
+                             f"up, e.g. 1:2, not {value}")
+        found.append(pair)
+    return tuple(found)
+
+
+def bond_types(matrix=None, interface=None):
+    """The BondTypes of the --matrix and --interface options (None: the flagship's)."""
+    types = BondTypes(parse_pairs(matrix, "--matrix") if matrix else FLAGSHIP.matrix,
+                      parse_pairs(interface, "--interface") if interface else FLAGSHIP.interface)
+    every = types.matrix_all + types.interface_all
+    twice = sorted({t for t in every if every.count(t) > 1})
+    if twice:
+        raise InputError(f"bond type {twice[0]} is given twice in {types.describe()}")
+    return types
+
+
+def columns(path, snapshot, names):
+    """{name: column} of a snapshot; InputError naming the dump if one is missing."""
+    _, have, data = snapshot
+    missing = [n for n in names if n not in have]
+    if missing:
+        # a dump local in place of the atom dump is the likely mistake: say what is needed
+        atoms = " (an atom dump: dump custom ... id x y)" if "x" in missing else ""
+        raise InputError(f"{path}: no column {', '.join(missing)}{atoms} (have: "
+                         f"{' '.join(have) or 'none'})")
+    return {n: data[:, have.index(n)] for n in names}
+
+
+def ply_atoms(count, pairs, kind, types=FLAGSHIP):
+    """Which of `count` atom IDs are the ply's: those of matrix springs, intact or broken."""
+    ply = np.zeros(count, dtype=bool)
+    ply[pairs[np.isin(kind, types.matrix_all)].ravel()] = True
+    return ply
+
+
+def intact_matrix(pairs, kind, types=FLAGSHIP):
+    """The atom pairs of the intact matrix springs; InputError when there are none (another
+    deck's types need --matrix)."""
+    intact = pairs[np.isin(kind, types.matrix_intact)]
+    if not len(intact):
+        raise InputError(f"the bond dump has no intact matrix springs (btype "
+                         f"{' '.join(map(str, types.matrix_intact))}; other types: --matrix)")
+    return intact
+
+
+def boundary_rows(positions, pairs, kind, ply, spacing, types=FLAGSHIP):
+    """Which atoms are the ply's top and bottom rows, and the interface springs (ply atom first)
+    with their mask among all springs."""
+    # the beams keep their x, so the beam atoms over the ply's x range are those of the top and
+    # bottom beams, and the ply atoms bonded to them are the top and bottom rows, corners
+    # included (compute crack/cluster's top and bottom)
+    interface_kind = np.isin(kind, types.interface_all)
+    interface = pairs[interface_kind]
+    interface = np.where(ply[interface[:, :1]], interface, interface[:, ::-1])
+    ply_x = positions[ply, 0]
+    beam_x = positions[interface[:, 1], 0]
+    over_ply = (beam_x > ply_x.min() - 0.25 * spacing) & (beam_x < ply_x.max() + 0.25 * spacing)
+    top_or_bottom = np.zeros(len(positions), dtype=bool)
+    top_or_bottom[interface[over_ply, 0]] = True
+    return top_or_bottom, interface, interface_kind
