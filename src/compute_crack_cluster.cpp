@@ -99,6 +99,8 @@ enum {
   V_NSEG_CLUSTER,
   V_SEG_DENSITY_CLUSTER,
   V_RELIEVED,
+  V_NDELAM,
+  V_DELAMINATED,
   NVECTOR
 };
 
@@ -110,6 +112,9 @@ enum { A_X, A_LOAD, A_CARRIED, A_STRAIN, A_CRACK, A_INCLINE, NARRAY_COLS };
 // cover
 enum { P_CARRIED, P_UNDAMAGED, PROFILE_SUMS };
 enum { R_STRAIN, R_SHRINKAGE, R_COVERED, ROW_SUMS };
+// then per bin the interface springs by the bin of their ply atom: intact and broken, on the top
+// and the bottom interface
+enum { I_TOP_INTACT, I_TOP_BROKEN, I_BOTTOM_INTACT, I_BOTTOM_BROKEN, INTERFACE_SUMS };
 // resolution of the profile sums: 2^-40 of a bond's force scale, of a unit strain
 constexpr double PROFILE_QUANTUM = 0x1.0p-40;
 
@@ -127,9 +132,7 @@ enum {
   S_AREA_CLOSED,
   S_SIDE_COUNT,    // NSIDES atom counts, then NSIDES coordinate sums
   S_SIDE_SUM = S_SIDE_COUNT + ComputeCrackCluster::NSIDES,
-  S_IFACE_TOP = S_SIDE_SUM + ComputeCrackCluster::NSIDES,
-  S_IFACE_TOP_BROKEN,
-  S_IFACE_BOTTOM,
+  S_IFACE_TOP_BROKEN = S_SIDE_SUM + ComputeCrackCluster::NSIDES,
   S_IFACE_BOTTOM_BROKEN,
   S_GROUP_ATOMS,
   NSUMS
@@ -158,7 +161,7 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), bond(nullptr), side_bit{}, outside(0u), outside_given(false),
     thickness_user(0.0), length_user(0.0), periodic_x(false), span_rule(SPAN_INSIDE),
     join_rhombus(false), segmentation_rule(SEG_RELIEF), bin_wanted(0.0), bins_unknown(false),
-    incline(MY_PI / 3.0), analysed_step(-1), nmax(0), maxbond(0), xall(nullptr), nstored(nullptr),
+    incline(MY_PI / 3.0), delamination_length(0.5), analysed_step(-1), nmax(0), maxbond(0), xall(nullptr), nstored(nullptr),
     stored_partner(nullptr), stored_type(nullptr), crack_of_atom(nullptr), maxlocal(0),
     local_rows(nullptr), nlocal_rows(0), local_rows_current(false), profile_rows(nullptr)
 {
@@ -255,6 +258,15 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
                    "Compute crack/cluster: incline must be in [0, 60] degrees from the vertical, "
                    "not {}", degrees);
       incline = degrees * MY_PI / 180.0;
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "delamination") == 0) {
+      if (iarg + 2 > narg)
+        utils::missing_cmd_args(FLERR, "compute crack/cluster delamination", error);
+      delamination_length = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (delamination_length < 0.0)
+        error->all(FLERR, iarg + 1,
+                   "Compute crack/cluster: delamination (a length in ply thicknesses) must be "
+                   ">= 0, not {}", delamination_length);
       iarg += 2;
     } else if (strcmp(arg[iarg], "thickness") == 0 || strcmp(arg[iarg], "length") == 0) {
       if (iarg + 2 > narg)
@@ -360,6 +372,11 @@ int ComputeCrackCluster::profile_index(int row, int bin, int what) const
   return PROFILE_SUMS * bins.count + ROW_SUMS * (row * bins.count + bin) + what;
 }
 
+int ComputeCrackCluster::interface_index(int bin, int what) const
+{
+  return (PROFILE_SUMS + ROW_SUMS * rows.count) * bins.count + INTERFACE_SUMS * bin + what;
+}
+
 /* ---------------------------------------------------------------------- */
 
 ComputeCrackCluster::~ComputeCrackCluster()
@@ -389,7 +406,7 @@ bool ComputeCrackCluster::is_keyword(const char *word) const
 {
   for (const char *k : {"matrix", "interface", "top", "bottom", "left", "right", "outside", "join",
                         "span", "thickness", "length", "segmentation", "bin", "relaxed", "share",
-                        "cut", "incline"})
+                        "cut", "incline", "delamination"})
     if (strcmp(word, k) == 0) return true;
   return false;
 }
@@ -699,7 +716,8 @@ void ComputeCrackCluster::analyse()
 
   double sums[NSUMS] = {0.0};
   double maxes[NMAXES] = {0.0, -NO_CRACK, -NO_CRACK};
-  work.profile.reset((PROFILE_SUMS + ROW_SUMS * rows.count) * bins.count, PROFILE_QUANTUM);
+  work.profile.reset((PROFILE_SUMS + ROW_SUMS * rows.count + INTERFACE_SUMS) * bins.count,
+                     PROFILE_QUANTUM);
   work.force_scale = bond->force_scale();
   measure_owned_springs(lattice, work.edge_type, work.ymid, sums);
   reduce_profile();
@@ -810,12 +828,13 @@ void ComputeCrackCluster::measure_owned_springs(crack::LocalLattice &lattice,
     if (cls == INTERFACE || cls == INTERFACE_BROKEN) {
       const bool broken = cls == INTERFACE_BROKEN;
       if ((mask[i] | mask[j]) & side_bit[TOP]) {
-        sums[S_IFACE_TOP] += 1.0;
         if (broken) sums[S_IFACE_TOP_BROKEN] += 1.0;
+        deposit_interface(mask[i] & side_bit[TOP] ? i : j, broken ? I_TOP_BROKEN : I_TOP_INTACT);
       }
       if ((mask[i] | mask[j]) & side_bit[BOTTOM]) {
-        sums[S_IFACE_BOTTOM] += 1.0;
         if (broken) sums[S_IFACE_BOTTOM_BROKEN] += 1.0;
+        deposit_interface(mask[i] & side_bit[BOTTOM] ? i : j,
+                          broken ? I_BOTTOM_BROKEN : I_BOTTOM_INTACT);
       }
       continue;
     }
@@ -910,6 +929,43 @@ void ComputeCrackCluster::deposit_profile(int i, int j, int type)
   if (!fits)
     error->one(FLERR, "Compute crack/cluster: the spring between atoms {} and {} is too long or "
                "too loaded for the profile (length {})", atom->tag[i], atom->tag[j], r);
+}
+
+/* ----------------------------------------------------------------------
+   one interface spring into the bin of its ply atom (what: I_TOP_INTACT, ...)
+------------------------------------------------------------------------- */
+
+void ComputeCrackCluster::deposit_interface(int ply_atom, int what)
+{
+  double x[3] = {xall[ply_atom][0], xall[ply_atom][1], xall[ply_atom][2]};
+  domain->remap(x);
+  work.profile.add(interface_index(bins.of(x[0]), what), 1.0);
+}
+
+/* ----------------------------------------------------------------------
+   the debonds beside a segmentation crack by relief, per interface, at least
+   delamination_length ply thicknesses t long
+------------------------------------------------------------------------- */
+
+void ComputeCrackCluster::find_delaminations(double t)
+{
+  namespace delam = pyrocrack::delamination;
+  const auto &raw = work.profile.raw();
+  const int nbins = bins.count;
+  std::vector<std::int64_t> intact(nbins), broken(nbins);
+  for (int side = 0; side < 2; ++side) {
+    work.delaminations[side].clear();
+    if (work.last_row < work.first_row) continue;    // no ply
+    const int first = side == 0 ? I_TOP_INTACT : I_BOTTOM_INTACT;
+    for (int b = 0; b < nbins; ++b) {
+      intact[b] = raw[interface_index(b, first)];
+      broken[b] = raw[interface_index(b, first + 1)];
+    }
+    const int row = side == 0 ? work.last_row : work.first_row;
+    work.delaminations[side] =
+        delam::delaminations(delam::debonds(intact, broken, bins), work.relief, row,
+                             work.first_row, work.last_row, delamination_length * t, bins);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -1054,10 +1110,13 @@ void ComputeCrackCluster::fill_global_vector(const double *total, const double *
   vector[V_POROSITY] = per_area(area - area0);
   vector[V_POROSITY_CLOSED] = per_area(area_closed);
   vector[V_POROSITY_OPEN] = per_area(area_open);
+  find_delaminations(t);
+  const double top_length = pyrocrack::delamination::total_length(work.delaminations[0]);
+  const double bottom_length = pyrocrack::delamination::total_length(work.delaminations[1]);
   vector[V_DELAM_TOP] = total[S_IFACE_TOP_BROKEN];
-  vector[V_DELAM_TOP_LENGTH] = l * ratio(total[S_IFACE_TOP_BROKEN], total[S_IFACE_TOP]);
+  vector[V_DELAM_TOP_LENGTH] = top_length;
   vector[V_DELAM_BOTTOM] = total[S_IFACE_BOTTOM_BROKEN];
-  vector[V_DELAM_BOTTOM_LENGTH] = l * ratio(total[S_IFACE_BOTTOM_BROKEN], total[S_IFACE_BOTTOM]);
+  vector[V_DELAM_BOTTOM_LENGTH] = bottom_length;
   const double spacing = by_relief
       ? (work.relief.empty() ? 0.0
                              : crack::mean_spacing(work.relief.front().x, work.relief.back().x,
@@ -1084,6 +1143,8 @@ void ComputeCrackCluster::fill_global_vector(const double *total, const double *
   vector[V_NSEG_CLUSTER] = total[S_NSEG];
   vector[V_SEG_DENSITY_CLUSTER] = ratio(total[S_NSEG] * t, l);
   vector[V_RELIEVED] = ratio(relieved_bins, ply_bins);
+  vector[V_NDELAM] = (double) (work.delaminations[0].size() + work.delaminations[1].size());
+  vector[V_DELAMINATED] = ratio(top_length + bottom_length, 2.0 * l);
 }
 
 /* ----------------------------------------------------------------------

@@ -34,6 +34,7 @@ ComputeStyle(crack/cluster,ComputeCrackCluster);
 #include "compute.h"
 
 #include "pyrocrack_crack_graph.h"
+#include "pyrocrack_delamination.h"
 #include "pyrocrack_ply_load.h"
 
 #include <array>
@@ -88,6 +89,7 @@ class ComputeCrackCluster : public Compute {
   bool bins_unknown;         // no lattice spacing when the compute was defined
   pyrocrack::load::Relief relief;    // its thresholds (pyrocrack::load::relieves)
   double incline;                    // the inclined cuts' largest angle from the vertical (rad)
+  double delamination_length;        // a delamination's least length, in ply thicknesses
   pyrocrack::load::Bins bins;
   pyrocrack::load::Rows rows;        // the ply's rows (one band when incline is 0), from init()
 
@@ -129,6 +131,8 @@ class ComputeCrackCluster : public Compute {
     std::vector<double> row_strain, row_shrinkage;    // per row and bin, for the inclined cuts
     int first_row = 0, last_row = 0;                  // the rows with horizontal springs
     std::vector<pyrocrack::load::Opening> relief;
+    // per interface (top, bottom): the debonds beside a segmentation crack
+    std::vector<pyrocrack::delamination::Debond> delaminations[2];
     double force_scale = 1.0;    // the bond style's, the unit of the load sums
     double memory_usage() const;
   } work;
@@ -155,6 +159,9 @@ class ComputeCrackCluster : public Compute {
   void choose_bins();
   void find_rows();
   int profile_index(int row, int bin, int what) const;
+  int interface_index(int bin, int what) const;
+  void deposit_interface(int ply_atom, int what);
+  void find_delaminations(double t);
   double spring_delta(int i, int j, double *delta, int &from) const;
   void deposit_profile(int i, int j, int type);
   void reduce_profile();

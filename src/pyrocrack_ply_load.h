@@ -90,6 +90,13 @@ struct Bins {
     return bins;
   }
   double centre(int b) const { return lo + (b + 0.5) * width; }
+  // the bin of x (wrapped on a periodic line, the end bins beyond the ends of an open one)
+  int of(double x) const
+  {
+    int b = (int) std::floor((x - lo) / width);
+    if (periodic) return ((b % count) + count) % count;
+    return std::min(count - 1, std::max(0, b));
+  }
   double length() const { return count * width; }
 
   // f(bin, fraction of the bin covered) for each bin that [xa, xb] (xa <= xb) overlaps; on a

@@ -192,7 +192,7 @@ TEST_F(ComputeCrackClusterTest, ReusedStorageGivesWhatAFreshComputeGives)
     command("compute fresh all crack/cluster " + options);
     command("run 0 post no");
     EXPECT_GT(out(2), 0.0);    // broken springs
-    for (int n = 1; n <= 30; ++n)
+    for (int n = 1; n <= 32; ++n)
       EXPECT_EQ(out(n), evaluate(fmt::format("c_fresh[{}]", n))) << "element " << n << change;
     command("uncompute fresh");
   }
@@ -205,7 +205,7 @@ TEST_F(ComputeCrackClusterTest, OutputKindsAndUserLengths)
   Compute *cc = lmp->modify->get_compute_by_id("cc");
   ASSERT_NE(cc, nullptr);
   EXPECT_EQ(cc->vector_flag, 1);
-  EXPECT_EQ(cc->size_vector, 30);
+  EXPECT_EQ(cc->size_vector, 32);
   EXPECT_EQ(cc->extvector, 0);
   EXPECT_EQ(cc->array_flag, 1);    // the profile along x: 12 bins of the 12-spacing periodic box
   EXPECT_EQ(cc->size_array_rows, 12);

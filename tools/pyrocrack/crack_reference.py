@@ -20,7 +20,7 @@ VECTOR = ["nbonds", "nbroken", "fraction", "ncracks", "nopen", "nseg", "seg_dens
           "porosity_open", "delam_top", "delam_top_length", "delam_bottom",
           "delam_bottom_length", "spacing", "thickness", "length", "pieces", "segments",
           "load", "nseg_relief", "seg_density_relief", "nseg_cluster", "seg_density_cluster",
-          "relieved"]
+          "relieved", "ndelam", "delaminated"]
 ARRAY = ["x", "load", "carried", "strain", "crack", "incline"]
 LOCAL = ["atom1", "atom2", "crack", "segmentation", "open", "area", "xmid", "ymid"]
 SIDES = ("top", "bottom", "left", "right")
@@ -63,7 +63,7 @@ def read_dump_atoms(path):
 def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_length,
             outside=None, periodic=None, thickness=None, length=None, join="triangle",
             span="inside", laws=None, eps=0.0, segmentation="relief", bin=None, relaxed=0.5,
-            share=0.5, cut=0.5, box=None, incline=60.0):
+            share=0.5, cut=0.5, box=None, incline=60.0, delamination=0.5):
     """All outputs of compute crack/cluster for one configuration.
 
     atoms {id: (type, x, y)}; bonds [(type, a, b)]; ply: the compute group's atom IDs; sides
@@ -76,7 +76,8 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     x (tools/pyrocrack/ply_load.py) with bins about `bin` wide (default the largest r0 of the
     spring types) over the box's x bounds `box` (xlo, xhi; `periodic` when x is periodic), and
     from it the segmentation by relief (relaxed, share, cut; inclined cuts up to `incline`
-    degrees from the vertical); `segmentation`
+    degrees from the vertical) and the delaminations beside its cracks (at least `delamination`
+    ply thicknesses long); `segmentation`
     (relief or cluster, the compute's keyword) picks which count is "nseg".
     Returns {"vector": {name: value}, "local": rows sorted by atom IDs, "peratom": {id: crack},
     "array": rows of the profile, as ARRAY}.
@@ -178,25 +179,23 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     area_closed = float(sum(comp_area[c] for c in closed))
     area_open = area - area0 - area_closed
 
-    def interface_count(side, broken_only):
+    def interface_broken_count(side):
         return sum(1 for t_, a, b in bonds
-                   if (t_ in interface_broken or (not broken_only and t_ in interface))
-                   and (a in sides[side] or b in sides[side]))
-
-    def delam(side):
-        total = interface_count(side, False)
-        n = interface_count(side, True)
-        return n, (l * n / total if total else 0.0)
+                   if t_ in interface_broken and (a in sides[side] or b in sides[side]))
 
     seg_x = sorted(comp_x[c] / comp_size[c] for c in seg)
     if laws is None:
         if segmentation == "relief":
             raise ValueError("segmentation relief needs the bond laws (laws=...)")
-        array, relief_x, relieved = [], [], math.nan
+        array, relief_x, relieved, delaminated = [], [], math.nan, {"top": [], "bottom": []}
     else:
-        array, relief_x, relieved = ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws,
-                                                eps, bin, relaxed, share, cut, periodic, box,
-                                                incline)
+        array, relief_x, relieved, geometry = ply_profile(
+            atoms, bonds, ply, matrix, matrix_broken, laws, eps, bin, relaxed, share, cut,
+            periodic, box, incline)
+        delaminated = {side: interface_delaminations(atoms, bonds, sides, side, interface,
+                                                     interface_broken, geometry, delamination * t)
+                       for side in ("top", "bottom")}
+    delam_length = {side: sum(d[2] for d in runs) for side, runs in delaminated.items()}
     nseg = len(relief_x) if segmentation == "relief" else len(seg)
     if segmentation == "relief":
         seg_x = relief_x
@@ -212,8 +211,9 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
         "area": area, "area0": area0, "area_closed": area_closed, "area_open": area_open,
         "porosity": (area - area0) / area, "porosity_closed": area_closed / area,
         "porosity_open": area_open / area,
-        "delam_top": delam("top")[0], "delam_top_length": delam("top")[1],
-        "delam_bottom": delam("bottom")[0], "delam_bottom_length": delam("bottom")[1],
+        "delam_top": interface_broken_count("top"), "delam_top_length": delam_length["top"],
+        "delam_bottom": interface_broken_count("bottom"),
+        "delam_bottom_length": delam_length["bottom"],
         "spacing": spacing / t,
         "thickness": t, "length": l,
     }
@@ -227,6 +227,8 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     vector["nseg_cluster"] = len(seg)
     vector["seg_density_cluster"] = len(seg) * t / l
     vector["relieved"] = relieved / len(in_ply) if in_ply else math.nan
+    vector["ndelam"] = len(delaminated["top"]) + len(delaminated["bottom"])
+    vector["delaminated"] = (delam_length["top"] + delam_length["bottom"]) / (2.0 * l)
     array = [row[:6] for row in array]
     local = []
     peratom = {i: 0 for i in atoms}
@@ -243,8 +245,8 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
 def ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws, eps, width, relaxed, share, cut,
                 periodic, box, incline=60.0):
     """Rows (x, load fraction, load, strain over free shrinkage, crack number, incline, undamaged
-    load) of the compute's bins, the positions of the cracks by relief, and how many bins are
-    relieved."""
+    load) of the compute's bins, the positions of the cracks by relief, how many bins are
+    relieved, and the geometry of the bins, rows and cracks (for the delaminations)."""
     ids = sorted(atoms)
     positions = np.full((max(ids) + 1, 2), np.nan)
     for i in ids:
@@ -278,12 +280,15 @@ def ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws, eps, width, rela
                     np.divide(carried, undamaged, out=np.ones_like(carried), where=undamaged > 0))
     in_rows = np.flatnonzero(row_cover.sum(axis=1) > 0)
     flag, slope, crack_x = np.zeros(count), np.zeros(count), []
+    geometry = {"cracks": [], "first": 0, "last": -1, "lo": lo, "width": width, "count": count,
+                "periodic": bool(periodic)}
     if len(in_rows):
         first, last = int(in_rows[0]), int(in_rows[-1])
         shifts = ply_load.max_shift(math.radians(incline), first, last, rows[1], width)
         cracks = ply_load.inclined_relief_cracks(row_strain, row_shrinkage, np.nan_to_num(load),
                                                  lo, width, first, last, shifts, relaxed, share,
                                                  cut, periodic=bool(periodic))
+        geometry.update(cracks=cracks, first=first, last=last)
         height = (last - first) * rows[1]
         for number, (a, b, x, shift) in enumerate(cracks, start=1):
             bins = np.arange(a, b + 1) if a <= b else np.r_[a:count, 0:b + 1]
@@ -293,7 +298,30 @@ def ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws, eps, width, rela
     centres = 0.5 * (edges[1:] + edges[:-1])
     relieved = int(np.sum(strain[~np.isnan(strain)] <= -relaxed))
     rows = [list(row) for row in zip(centres, load, carried, strain, flag, slope, undamaged)]
-    return rows, crack_x, relieved
+    return rows, crack_x, relieved, geometry
+
+
+def interface_delaminations(atoms, bonds, sides, side, interface, interface_broken, geometry,
+                            min_length):
+    """The delaminations (first bin, last bin, length) of the top or bottom interface: its
+    springs binned by the x of their ply atom, the debonded runs beside a crack by relief."""
+    g = geometry
+    if g["last"] < g["first"]:
+        return []
+    intact, broken = np.zeros(g["count"], dtype=int), np.zeros(g["count"], dtype=int)
+    for t, a, b in bonds:
+        if t not in interface and t not in interface_broken:
+            continue
+        atom = a if a in sides[side] else b if b in sides[side] else None
+        if atom is None:
+            continue
+        k = math.floor((atoms[atom][1] - g["lo"]) / g["width"])
+        k = k % g["count"] if g["periodic"] else min(g["count"] - 1, max(0, k))
+        (broken if t in interface_broken else intact)[k] += 1
+    runs = ply_load.debonds(intact, broken, g["width"], g["periodic"])
+    row = g["last"] if side == "top" else g["first"]
+    return ply_load.delaminations(runs, g["cracks"], row, g["first"], g["last"], min_length,
+                                  g["lo"], g["width"], g["count"], g["periodic"])
 
 
 def network_pieces(ply, bonds, matrix, sides):

@@ -208,6 +208,51 @@ def inclined_relief_cracks(strain, shrinkage, load, lo_edge, width, first, last,
     return sorted(cracks, key=lambda c: c[2])
 
 
+def debonds(intact, broken, width, periodic=False):
+    """Runs (first bin, last bin, length) of bins with broken interface springs and no intact
+    one; a bin without springs neither starts nor ends a run; on a periodic line a run through
+    the ends is one (first > last). The reference of pyrocrack_delamination.h."""
+    intact, broken = np.asarray(intact), np.asarray(broken)
+    n = len(intact)
+    runs, first, last = [], None, None
+    for b in range(n):
+        if intact[b] > 0:
+            if first is not None:
+                runs.append([first, last])
+            first = None
+        elif broken[b] > 0:
+            first = b if first is None else first
+            last = b
+    if first is not None:
+        runs.append([first, last])
+    if (periodic and len(runs) > 1 and not np.any(intact[:runs[0][0]] > 0)
+            and not np.any(intact[runs[-1][1] + 1:] > 0)):
+        runs[0][0] = runs.pop()[0]
+    return [(a, b, ((b - a) % n + 1) * width) for a, b in runs]
+
+
+def delaminations(runs, cracks, row, first, last, min_length, lo_edge, width, nbins,
+                  periodic=False):
+    """The debonds at least min_length long whose nearest bin centre lies within one bin plus
+    half a crack's opening width of where that crack (first bin, last bin, x, shift) meets the
+    interface row `row`."""
+    found = []
+    for a, b, length in runs:
+        if length < min_length:
+            continue
+        bins = np.arange(a, a + (b - a) % nbins + 1) % nbins
+        centres = lo_edge + (bins + 0.5) * width
+        for c in cracks:
+            foot = c[2] + width * int(row_shift(c[3], row, first, last))
+            apart = centres - foot
+            if periodic:
+                apart = apart - nbins * width * np.round(apart / (nbins * width))
+            if np.min(np.abs(apart)) <= width * (1.0 + 0.5 * ((c[1] - c[0]) % nbins + 1)):
+                found.append((a, b, length))
+                break
+    return found
+
+
 def _per_spring(laws, types, matrix, broken, eps):
     """Per bond: the lattice length r0, the undamaged tension k (r0 - l0) and the free
     shrinkage (r0 - l0) / r0 of its spring type (a contact: of the spring it broke from)."""

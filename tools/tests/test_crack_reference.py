@@ -118,8 +118,9 @@ def test_delamination_counts_and_length():
     bonds = [(IFACE_BROKEN, a, b) if t == IFACE and atoms[a][1] < 2.2 else (t, a, b)
              for t, a, b in bonds]
     v = analyse(atoms, bonds, ply, sides)["vector"]
-    total = sum(1 for t, _, _ in bonds if t in (IFACE, IFACE_BROKEN))
     broken = sum(1 for t, _, _ in bonds if t == IFACE_BROKEN)
     assert v["delam_top"] == broken > 0 and v["delam_bottom"] == 0
-    assert v["delam_top_length"] == pytest.approx(v["length"] * broken / total)
+    # broken interface springs with no segmentation crack beside them are no delamination
+    # (the delaminations beside cracks: unittest/mpi/test_segmentation_patterns.py)
+    assert v["delam_top_length"] == 0.0 and v["ndelam"] == 0 and v["delaminated"] == 0.0
     assert v["ncracks"] == 0

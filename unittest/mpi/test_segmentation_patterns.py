@@ -294,3 +294,54 @@ def test_same_bits_at_1_2_4_ranks():
                 for g, w in zip(got[k], first[k]))
             check(same, f"{nprocs} ranks ({grid}): {what} has the same bits")
     assert not failures, "\n".join(failures)
+
+
+def delamination_patterns():
+    """name -> (lattice, delaminations, side): a through-crack at XC and debonds of the interface
+    springs (every spring of a top-row or bottom-row fibre in the x range broken)."""
+    out = {}
+    lat = Lattice(NX, NY)
+    lat.break_line(XC)
+    lat.delaminate("top", XC, XC + 0.75 * THICKNESS)
+    out["a debond of 0.75 t along the top interface from the crack's foot"] = (lat, 1, "top")
+    lat = Lattice(NX, NY)
+    lat.break_line(XC)
+    lat.delaminate("bottom", XC - 0.4 * THICKNESS, XC + 0.4 * THICKNESS)
+    out["a debond of 0.8 t about the crack's foot on the bottom interface"] = (lat, 1, "bottom")
+    lat = Lattice(NX, NY)
+    lat.break_line(XC)
+    lat.delaminate("top", XC - 1.0, XC + 1.0)
+    out["the crack's foot: two fibres debonded"] = (lat, 0, "top")
+    lat = Lattice(NX, NY)
+    lat.break_line(XC)
+    lat.delaminate("top", XC + 3.0, XC + 3.0 + THICKNESS)
+    out["a debond of t that starts three spacings from the crack"] = (lat, 0, "top")
+    lat = Lattice(NX, NY)
+    lat.break_line(XC)
+    lat.delaminate("top", 20.0, 20.0 + THICKNESS)
+    out["a debond of t far from any crack"] = (lat, 0, "top")
+    return out
+
+
+def test_delaminations_are_long_debonds_beside_a_crack():
+    ndelam = ref.VECTOR.index("ndelam")
+    for name, (lat, want, side) in delamination_patterns().items():
+        folder = "delamination_" + name.replace(" ", "_").replace(",", "").replace("'", "")
+        values, _, _ = run(folder, lat)
+        v = reference(folder, lat)["vector"]
+        length = values[ref.VECTOR.index(f"delam_{side}_length")]
+        check(values[ndelam] == want, f"{name}: {values[ndelam]:g} delaminations (want {want}); "
+              f"{side} length {length:.3g} = {length / THICKNESS:.2f} t")
+        fraction = values[ref.VECTOR.index("delaminated")]
+        check(values[ndelam] == v["ndelam"] and close(length, v[f"delam_{side}_length"])
+              and close(fraction, v["delaminated"]),
+              f"{name}: number, length and fraction equal the reference ({v['ndelam']}, "
+              f"{v[f'delam_{side}_length']:.6g}, {v['delaminated']:.6g})")
+        if want:
+            # the debond's fibres, one bin each, within a bin of the debond's length
+            debonded = sum(1 for a in lat.sides[side]
+                           if any(lat.bond_type[k] == BROKEN[INTERFACE] for k in lat.bond_type
+                                  if a in k))
+            check(abs(length - debonded) <= 1.0 and close(fraction, length / (2 * (NX - 1)), 1e-3),
+                  f"{name}: length {length:.3g} against {debonded} debonded fibres")
+    assert not failures, "\n".join(failures)
