@@ -142,7 +142,9 @@ def cmd_quasistatic(args):
     if args.rows is not None and args.rows < 1:
         raise InputError(f"--rows must be 1 or more, not {args.rows}")
     quasistatic.run_command(args.folder, args.out, args.atoms, args.springs, args.bonds, args.data,
-                            args.log, args.eps_max, args.steps, args.rows, args.dumps, args.cracks)
+                            args.log, args.eps_max, args.steps, args.rows, args.dumps, args.cracks,
+                            atom_types=lattice.atom_types(args.atom_types),
+                            bond_types=lattice.bond_types(args.matrix, args.interface))
     return 0
 
 
@@ -271,6 +273,10 @@ def build_parser():
                         "bond dumps of the quasi-static states at the run's bond dump steps")
     static.add_argument("--cracks", action="store_true", help="also count cracks and N_seg "
                         "(crack_reference, the deck's rules) at every row: slow for large plies")
+    static.add_argument("--atom-types", nargs=5, metavar=("PLY", "BOTTOM", "TOP", "LEFT", "RIGHT"),
+                        help="atom types of the ply and of the fixed bottom and the moving top, "
+                        "left and right bars (default the flagship deck's 1 2 3 4 5)")
+    add_type_options(static)
     static.set_defaults(func=cmd_quasistatic)
 
     plot = sub.add_parser("curves", help="figure of thermo curves of several ensembles: mean "

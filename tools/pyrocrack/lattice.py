@@ -65,6 +65,46 @@ class BondTypes:
 FLAGSHIP = BondTypes()
 
 
+@dataclasses.dataclass(frozen=True)
+class AtomTypes:
+    """The atom types of a deck's scene: the ply's fibres, the fixed bottom bar and the top,
+    left and right bars that move (quasistatic's --atom-types)."""
+    ply: int = PLY
+    bottom: int = BOTTOM_BAR
+    top: int = TOP_BAR
+    left: int = LEFT_BAR
+    right: int = RIGHT_BAR
+
+    @property
+    def moving(self):
+        return (self.top, self.left, self.right)
+
+    @property
+    def all(self):
+        return (self.ply, self.bottom) + self.moving
+
+    def describe(self):
+        return (f"{self.ply} ply, {self.bottom} bottom, {self.top} top, {self.left} left, "
+                f"{self.right} right bar")
+
+
+FLAGSHIP_ATOMS = AtomTypes()
+
+
+def atom_types(values=None):
+    """The AtomTypes of --atom-types PLY BOTTOM TOP LEFT RIGHT (None: the flagship's)."""
+    if not values:
+        return FLAGSHIP_ATOMS
+    try:
+        numbers = [int(v) for v in values]
+    except ValueError:
+        numbers = []
+    if len(numbers) != 5 or len(set(numbers)) != 5 or min(numbers) < 1:
+        raise InputError("--atom-types takes five different atom types from 1 up: PLY BOTTOM TOP "
+                         f"LEFT RIGHT (the flagship's 1 2 3 4 5), not {' '.join(map(str, values))}")
+    return AtomTypes(*numbers)
+
+
 def parse_pairs(values, option):
     """TYPE:BROKEN words of an option (e.g. --matrix 1:2) -> ((1, 2), ...)."""
     found = []

@@ -23,10 +23,10 @@ from scipy.sparse import coo_matrix, identity
 from scipy.sparse.linalg import splu
 
 from . import InputError, crack_reference, dump, logfile, read_lines, sample
-from .lattice import (BOTTOM_BAR, INTERFACE, INTERFACE_BROKEN, LEFT_BAR, MATRIX, MATRIX_BROKEN,
-                      PLY, RIGHT_BAR, TOP_BAR, columns)
+from .lattice import (BOTTOM_BAR, FLAGSHIP, FLAGSHIP_ATOMS, INTERFACE, INTERFACE_BROKEN, LEFT_BAR,
+                      MATRIX, MATRIX_BROKEN, PLY, RIGHT_BAR, TOP_BAR, columns)
 
-MOVING_BARS = (TOP_BAR, LEFT_BAR, RIGHT_BAR)
+MOVING_BARS = FLAGSHIP_ATOMS.moving
 ROW = math.sqrt(3.0) / 2.0
 
 ATOM_DUMP, BOND_DUMP = "dump.pyrolysis.atoms", "dump.pyrolysis.bonds"
@@ -84,6 +84,8 @@ class Scene:
     thresholds: np.ndarray
     laws: dict
     box: list = field(default_factory=list)     # the atom dump's BOX BOUNDS lines, for our dumps
+    atom_types: object = FLAGSHIP_ATOMS          # lattice.AtomTypes: which kind is ply and bars
+    bond_types: object = FLAGSHIP                # lattice.BondTypes: matrix and interface springs
 
 
 # ---------------------------------------------------------------------------------------------
@@ -136,10 +138,11 @@ def snap_to_lattice(positions):
     return positions, 0.0
 
 
-def read_scene(atom_dump, spring_dump, data):
+def read_scene(atom_dump, spring_dump, data, atom_types=FLAGSHIP_ATOMS, bond_types=FLAGSHIP):
     """The scene of a run from the step-0 frames of its atom dump (id type x y) and spring dump
     (batom1 batom2 btype threshold: every bond and its F_d) and the Bond Coeffs of its data
-    file. Returns (scene, the largest correction that put positions on the lattice's sites)."""
+    file; atom_types and bond_types (lattice.AtomTypes, BondTypes) say which types are what.
+    Returns (scene, the largest correction that put positions on the lattice's sites)."""
     atom_frame = frame_at(atom_dump, 0)
     atoms = dump.parse(atom_dump, atom_frame)
     bonds = dump.parse(spring_dump, frame_at(spring_dump, 0))
@@ -148,13 +151,14 @@ def read_scene(atom_dump, spring_dump, data):
     laws = parse_bond_coeffs(data)
     ids = atom["id"].astype(int)
     kinds = atom["type"].astype(int)
-    unknown = sorted(set(kinds) - {PLY, BOTTOM_BAR, *MOVING_BARS})
+    unknown = sorted(set(kinds) - set(atom_types.all))
     if unknown:
-        raise InputError(f"{atom_dump}: atom type {unknown[0]}: the deck's types are 1 ply, "
-                         "2 bottom, 3 top, 4 left, 5 right bar")
-    if BOTTOM_BAR not in kinds:
-        raise InputError(f"{atom_dump}: no atom of type 2 (the fixed bottom bar): a dump of a "
-                         "deck from before the bar types?")
+        raise InputError(f"{atom_dump}: atom type {unknown[0]}: the types are "
+                         f"{atom_types.describe()} (another deck's: --atom-types)")
+    if atom_types.bottom not in kinds:
+        raise InputError(f"{atom_dump}: no atom of type {atom_types.bottom} (the fixed bottom "
+                         "bar): a dump of a deck from before the bar types? (another deck's "
+                         "types: --atom-types)")
     positions, snapped = snap_to_lattice(np.column_stack([atom["x"], atom["y"]]))
     index = np.full(ids.max() + 1, -1)
     index[ids] = np.arange(len(ids))
@@ -167,6 +171,13 @@ def read_scene(atom_dump, spring_dump, data):
     missing = sorted(set(types) - set(laws))
     if missing:
         raise InputError(f"{data}: no Bond Coeffs line for bond type {missing[0]} of {spring_dump}")
+    for option, pairs in (("--matrix", bond_types.matrix), ("--interface", bond_types.interface)):
+        for intact, broken in pairs:
+            law = laws.get(intact)
+            if not (isinstance(law, Spring) and law.broken == broken):
+                raise InputError(f"{data}: bond type {intact} is no spring that breaks into "
+                                 f"{broken} ({option} {intact}:{broken}; the types: "
+                                 f"{bond_types.describe()})")
     if "l0" in bonds[1]:
         check_rest_lengths(spring_dump, types, bonds[2][:, bonds[1].index("l0")], laws)
     # compute bond/local gives 0 for a contact's threshold: it has none
@@ -174,7 +185,8 @@ def read_scene(atom_dump, spring_dump, data):
     _, lines, header = atom_frame
     box = [line for line in lines[:header] if line.startswith("ITEM: BOX BOUNDS")]
     box = lines[lines.index(box[0]):header] if box else []
-    scene = Scene(ids, kinds, positions, index[tags], types, thresholds, laws, box)
+    scene = Scene(ids, kinds, positions, index[tags], types, thresholds, laws, box, atom_types,
+                  bond_types)
     return scene, snapped
 
 
@@ -289,15 +301,15 @@ def deck_scene(nx, ny, seed=1, **laws):
 # ---------------------------------------------------------------------------------------------
 # the mechanics
 
-def dof_map(kinds):
+def dof_map(kinds, atom_types=FLAGSHIP_ATOMS):
     """(n, 2) index of the unknown each atom coordinate follows, -1 where it is held: x and y of
     every ply fibre, one y per moving bar (its atoms translate together), nothing for the
     bottom bar and the bars' x."""
     dofs = np.full((len(kinds), 2), -1)
-    ply = np.flatnonzero(kinds == PLY)
+    ply = np.flatnonzero(kinds == atom_types.ply)
     dofs[ply] = np.arange(2 * len(ply)).reshape(-1, 2)
     count = 2 * len(ply)
-    for bar in MOVING_BARS:
+    for bar in atom_types.moving:
         members = kinds == bar
         if members.any():
             dofs[members, 1] = count
@@ -321,7 +333,7 @@ class Lattice:
 
     def __init__(self, scene):
         self.scene = scene
-        self.dofs, self.ndof = dof_map(scene.kinds)
+        self.dofs, self.ndof = dof_map(scene.kinds, scene.atom_types)
         a, b = scene.pairs[:, 0], scene.pairs[:, 1]
         self.a, self.b = a, b
         self.base = scene.positions[b] - scene.positions[a]
@@ -345,8 +357,8 @@ class Lattice:
         self.thresholds = scene.thresholds
         self.intact0 = np.array([isinstance(scene.laws[t], Spring) for t in scene.types])
         self.stiffest = max(self.k.max(), self.kc.max()) * max(self.r0.max(), self.d.max())
-        self.matrix = self.spring_type == MATRIX
-        self.interface = self.spring_type == INTERFACE
+        self.matrix = np.isin(self.spring_type, scene.bond_types.matrix_intact)
+        self.interface = np.isin(self.spring_type, scene.bond_types.interface_intact)
 
     def displacements(self, q):
         u = np.zeros(self.dofs.shape)
@@ -709,22 +721,22 @@ def read_breaks(path):
         raise InputError(f"{path}: garbled row") from None
 
 
-def broken_at(breaks, eps, types=(MATRIX,)):
+def broken_at(breaks, eps, types=FLAGSHIP.matrix_intact):
     """The springs (smaller ID, larger ID) of `types` broken at strain eps: all that broke at
     or below it (an avalanche at eps is complete, as in a dump at that strain)."""
     return {(b.atom1, b.atom2) for b in breaks if b.eps <= eps and b.type in types}
 
 
-def broken_in_dump(bond_dump, step, broken_type=MATRIX_BROKEN):
+def broken_in_dump(bond_dump, step, broken_type=FLAGSHIP.matrix_broken):
     """The bonds (smaller ID, larger ID) of a bond dump's snapshot at `step` that are broken
-    into `broken_type`."""
+    into `broken_type` (a type or several)."""
     return broken_in_frame(bond_dump, frame_at(bond_dump, step), broken_type)
 
 
-def broken_in_frame(bond_dump, frame, broken_type=MATRIX_BROKEN):
+def broken_in_frame(bond_dump, frame, broken_type=FLAGSHIP.matrix_broken):
     bond = columns(bond_dump, dump.parse(bond_dump, frame), ["batom1", "batom2", "btype"])
     pairs = np.sort(np.column_stack([bond["batom1"], bond["batom2"]]).astype(int), axis=1)
-    return {tuple(p) for p in pairs[bond["btype"].astype(int) == broken_type].tolist()}
+    return {tuple(p) for p in pairs[np.isin(bond["btype"].astype(int), broken_type)].tolist()}
 
 
 def jaccard(first, second):
@@ -733,16 +745,17 @@ def jaccard(first, second):
     return len(first & second) / union if union else 1.0
 
 
-def compare_with_dynamics(bond_dump, breaks, schedule):
+def compare_with_dynamics(bond_dump, breaks, schedule, types=FLAGSHIP):
     """Per snapshot of a dynamic run's bond dump up to eps_max: (step, eps, broken matrix
-    springs of the run, of the quasi-static solution at that eps, Jaccard index of the sets)."""
+    springs of the run, of the quasi-static solution at that eps, Jaccard index of the sets).
+    types: the run's lattice.BondTypes."""
     rows = []
     for frame in dump.split(bond_dump, truncated_ok=True):
         eps = schedule.eps(frame[0])
         if eps > schedule.eps_max * (1 + 1e-12):
             continue
-        dynamic = broken_in_frame(bond_dump, frame)
-        static = broken_at(breaks, eps * (1 + 1e-12))
+        dynamic = broken_in_frame(bond_dump, frame, types.matrix_broken)
+        static = broken_at(breaks, eps * (1 + 1e-12), types.matrix_intact)
         rows.append((frame[0], eps, len(dynamic), len(static), jaccard(dynamic, static)))
     return rows
 
@@ -755,10 +768,12 @@ def sides_of(lattice):
     spring joins to the top, bottom, left or right bar."""
     scene = lattice.scene
     sides = {name: set() for name in ("top", "bottom", "left", "right")}
-    bar_side = {TOP_BAR: "top", BOTTOM_BAR: "bottom", LEFT_BAR: "left", RIGHT_BAR: "right"}
+    kinds = scene.atom_types
+    bar_side = {kinds.top: "top", kinds.bottom: "bottom", kinds.left: "left",
+                kinds.right: "right"}
     for a, b in scene.pairs:
         for fibre, other in ((a, b), (b, a)):
-            if scene.kinds[fibre] == PLY and scene.kinds[other] in bar_side:
+            if scene.kinds[fibre] == kinds.ply and scene.kinds[other] in bar_side:
                 sides[bar_side[scene.kinds[other]]].add(int(scene.ids[fibre]))
     return sides
 
@@ -774,13 +789,15 @@ def crack_analysis(solver, span="reach", join="rhombus"):
     types = lattice.bond_types(solver.intact)
     bonds = [(int(t), int(scene.ids[a]), int(scene.ids[b]))
              for t, (a, b) in zip(types, scene.pairs)]
-    ply = {int(i) for i, t in zip(scene.ids, scene.kinds) if t == PLY}
+    ply = {int(i) for i, t in zip(scene.ids, scene.kinds) if t == scene.atom_types.ply}
+    springs = scene.bond_types
     rest = {t: law.rest_length(solver.eps) for t, law in scene.laws.items()
             if isinstance(law, Spring)}
     box = [float(v) for v in box_lines(scene)[1].split()[:2]]
-    return crack_reference.analyse(atoms, bonds, ply=ply, sides=sides_of(lattice), matrix={MATRIX},
-                                   interface={INTERFACE},
-                                   broken_of={MATRIX: MATRIX_BROKEN, INTERFACE: INTERFACE_BROKEN},
+    return crack_reference.analyse(atoms, bonds, ply=ply, sides=sides_of(lattice),
+                                   matrix=set(springs.matrix_intact),
+                                   interface=set(springs.interface_intact),
+                                   broken_of=dict(springs.matrix + springs.interface),
                                    rest_length=rest, join=join, span=span, laws=scene.laws,
                                    eps=solver.eps, box=box)
 
@@ -825,7 +842,7 @@ def write_spring_frame(scene, handle):
 
 def eps_c(scene):
     """The deck's strain scale F0 Gamma(1 + 1/m) / (k (r0 - rcore)) of the matrix springs."""
-    law = scene.laws.get(MATRIX)
+    law = scene.laws.get(scene.bond_types.matrix_intact[0])
     if not isinstance(law, Spring):
         return float("nan")
     return law.F0 * math.gamma(1.0 + 1.0 / law.m) / (law.k * (law.r0 - law.rcore))
@@ -851,10 +868,12 @@ def table_steps(schedule, log_steps, rows):
 
 
 def run_command(folder, out=None, atoms=None, springs=None, bonds=None, data=None, log=None,
-                eps_max=None, steps=None, rows=None, dumps=False, cracks=False, report=print):
+                eps_max=None, steps=None, rows=None, dumps=False, cracks=False, report=print,
+                atom_types=FLAGSHIP_ATOMS, bond_types=FLAGSHIP):
     """pyrocrack quasistatic: solve a run's scene, write the table, the breaks and (with dumps)
     the deck's dumps of the quasi-static states; report a summary and the comparison with the
-    run's bond dump. Returns the solver."""
+    run's bond dump. atom_types, bond_types: the run's (lattice.AtomTypes, BondTypes).
+    Returns the solver."""
     folder = pathlib.Path(folder)
     out = pathlib.Path(out) if out else folder
     given = {"--atoms": (atoms, ATOM_DUMP), "--springs": (springs, SPRING_DUMP),
@@ -871,7 +890,7 @@ def run_command(folder, out=None, atoms=None, springs=None, bonds=None, data=Non
     if log is None and ((folder / sample.FIRST_LOG).is_file()):
         log = folder
     schedule, log_steps = read_schedule(log, eps_max, steps)
-    scene, snapped = read_scene(atoms, springs, data)
+    scene, snapped = read_scene(atoms, springs, data, atom_types, bond_types)
     if snapped > 1e-7:
         report(f"{atoms}: positions up to {snapped:.2g} off the lattice's sites (printed with few "
                "digits?): put on them")
@@ -928,7 +947,7 @@ def run_command(folder, out=None, atoms=None, springs=None, bonds=None, data=Non
            f"bonds {len(scene.types)})")
     report(f"wrote {out / TABLE}, {out / BREAKS}" +
            (f", {out / QS_ATOM_DUMP}, {out / QS_BOND_DUMP}" if dumps else ""))
-    rows = compare_with_dynamics(bonds, solver.breaks, schedule)
+    rows = compare_with_dynamics(bonds, solver.breaks, schedule, bond_types)
     if len(rows) > 1:
         report("step eps broken_dynamic broken_quasistatic jaccard")
         for step, eps, dynamic, static, index in rows:

@@ -427,3 +427,60 @@ def test_damped_slow_dynamics_approaches_the_quasi_static_breaks(lmp, tmp_path, 
     assert all(static - 2 <= dynamic <= static + 0.25 * final for _, _, dynamic, static, _ in rows)
     assert min(index for *_, static, index in rows if static >= 10) >= 0.5
     capsys.readouterr()
+
+
+def renumber(path, column, offset, words):
+    """Add offset to the column of the dump rows of `words` words (the types)."""
+    lines = []
+    for line in path.read_text().split("\n"):
+        parts = line.split()
+        if len(parts) == words and not line.startswith("ITEM"):
+            parts[column] = str(int(parts[column]) + offset)
+            line = " ".join(parts)
+        lines.append(line)
+    path.write_text("\n".join(lines))
+
+
+def test_another_decks_type_numbers_are_options(tmp_path, capsys):
+    """issue 20, item 16: atom types 1-5 and bond types 1-4 were hard-coded; --atom-types,
+    --matrix and --interface give another deck's (here atom types 11-15, bond types 5-8)."""
+    flagship, other = tmp_path / "flagship", tmp_path / "other"
+    for folder in (flagship, other):
+        folder.mkdir()
+        write_run(folder, nx=8, ny=3)
+    renumber(other / qs.ATOM_DUMP, 1, 10, 4)
+    renumber(other / qs.SPRING_DUMP, 2, 4, 4)
+    renumber(other / qs.BOND_DUMP, 2, 4, 3)
+    data = other / qs.DATA_FILE
+
+    def coefficient(line):    # "T spring ... broken B eps E" or "T contact kc d": T+4, B+4
+        words = line.split()
+        if len(words) == 11 and words[1] == "spring" or len(words) == 4 and words[1] == "contact":
+            words[0] = str(int(words[0]) + 4)
+            if words[1] == "spring":
+                words[8] = str(int(words[8]) + 4)
+            return " ".join(words)
+        return line
+    data.write_text("\n".join(coefficient(line) for line in data.read_text().split("\n")))
+    assert cli.main(["quasistatic", str(flagship)]) == 0
+    assert cli.main(["quasistatic", str(other)]) == 1
+    error = capsys.readouterr().err
+    assert error == (f"pyrocrack quasistatic: {other / qs.ATOM_DUMP}: atom type 11: the types "
+                     "are 1 ply, 2 bottom, 3 top, 4 left, 5 right bar (another deck's: "
+                     "--atom-types)\n")
+    command = ["quasistatic", str(other), "--atom-types", "11", "12", "13", "14", "15"]
+    assert cli.main(command) == 1
+    assert "bond type 1 is no spring that breaks into 2 (--matrix 1:2" in capsys.readouterr().err
+    assert cli.main(command + ["--matrix", "5:6", "--interface", "7:8", "--cracks"]) == 0
+    want = qs.read_breaks(flagship / qs.BREAKS)
+    got = qs.read_breaks(other / qs.BREAKS)
+    assert len(got) == len(want) > 5
+    assert [(b.atom1, b.atom2, b.eps, b.type + 4) for b in want] == [
+        (b.atom1, b.atom2, b.eps, b.type) for b in got]
+    table = logfile.read_thermo(other / qs.TABLE)[-1]
+    assert table["broken"][-1] == len(qs.broken_at(got, 0.06, (5,))) > 0
+    with pytest.raises(SystemExit):    # argparse: expected 5 arguments
+        cli.main(["quasistatic", str(other), "--atom-types", "11", "12", "13", "14"])
+    capsys.readouterr()
+    assert cli.main(["quasistatic", str(other), "--atom-types", "1", "1", "2", "3", "4"]) == 1
+    assert "five different atom types" in capsys.readouterr().err
