@@ -92,8 +92,12 @@ def test_other_settings_are_refused_and_errors_reported(lmp, tmp_path, capsys):
     assert "refused: made with other settings: -var nx 40 -> 60. Delete" in capsys.readouterr().err
     deck = tmp_path / "in.pyrolysis"
     shutil.copy(DECK, deck)
-    with open(deck, "a") as handle:
+    with open(deck, "a") as handle:    # issue 20, item 8: a comment is no change of the deck
         handle.write("# changed\n")
+    assert cli.main(common + [str(deck)] + options) == 0
+    assert capsys.readouterr().out.splitlines() == ["seed 1: skipped", "1 skipped"]
+    with open(deck, "a") as handle:
+        handle.write("variable unused equal 1\n")
     assert cli.main(common + [str(deck)] + options) == 1
     assert "the deck changed" in capsys.readouterr().err
 
