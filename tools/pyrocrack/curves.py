@@ -267,8 +267,8 @@ def plot_ensembles(ensembles, x, ys, temperature=None, title=DEFAULT_TITLE):
         for ensemble in ensembles:
             mean, error = ensemble.mean[y], ensemble.error[y]
             line, = axes.plot(ensemble.x, mean, label=ensemble.legend())
-            band = axes.fill_between(ensemble.x, mean - error, mean + error,
-                                     color=line.get_color(), alpha=0.25, linewidth=0)
+            axes.fill_between(ensemble.x, mean - error, mean + error,
+                              color=line.get_color(), alpha=0.25, linewidth=0)
             if axes is panels[0]:
                 handles.append((Patch(color=line.get_color(), alpha=0.25, linewidth=0), line))
         # no margin on x: a temperature axis must not reach beyond the data

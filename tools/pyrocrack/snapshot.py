@@ -8,8 +8,8 @@ import pathlib
 import numpy as np
 
 from . import InputError, dump, logfile, sample
-from .lattice import (FLAGSHIP, INTERFACE, INTERFACE_BROKEN, MATRIX, MATRIX_BROKEN,  # noqa: F401
-                      boundary_rows, columns, intact_matrix, ply_atoms)
+# columns stays importable from here (examples/segmentation/analyse.py takes it from snapshot)
+from .lattice import FLAGSHIP, boundary_rows, columns, intact_matrix, ply_atoms
 
 # kinds of broken springs, in drawing order (the last on top): colour, legend text
 KINDS = {
