@@ -138,7 +138,8 @@ def test_crack_snapshot_title_gives_the_strain(dumps, tmp_path, capsys):
     assert title in snapshot.render_cracks(*command)[2]._suptitle.get_text()
     other = tmp_path / "other.log"
     other.write_text("Step eps/eps_c\n0 0\n100 3\n")
-    assert "= 3.00 (step 100)" in snapshot.render_cracks(*command, log=other)[2]._suptitle.get_text()
+    figure = snapshot.render_cracks(*command, log=other)[2]
+    assert "= 3.00 (step 100)" in figure._suptitle.get_text()
     _, figure = snapshot.render(paths["atoms"])
     assert title in figure._suptitle.get_text()
 
