@@ -78,12 +78,13 @@ def test_warning_inside_a_table_is_kept_by_average_and_curves(tmp_path, capsys):
         run = tmp_path / "runs" / f"seed-{seed}"
         run.mkdir(parents=True)
         (run / "log.lammps").write_text(LOG.replace("-2\n", f"-{2 * seed}\n"))
+        (run / "finished").write_text("")    # as ensemble marks it (only those are averaged)
     assert cli.main(["average", str(tmp_path / "runs"), "--x", "Step", "--y", "Press"]) == 0
     assert capsys.readouterr().out.splitlines()[-1].split()[:2] == ["20", "-3"]
     csv = tmp_path / "c.csv"
     assert cli.main(["curves", str(tmp_path / "runs"), "--x", "Step", "--y", "Press", "--csv",
                      str(csv)]) == 0
-    assert csv.read_text().splitlines()[-1].startswith("runs,2,20,-3")
+    assert csv.read_text().splitlines()[-1].startswith("runs,2,0,20,-3")    # 0 unfinished
 
 
 @pytest.mark.parametrize("text, arguments, message", [
