@@ -161,7 +161,7 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), bond(nullptr), side_bit{}, outside(0u), outside_given(false),
     thickness_user(0.0), length_user(0.0), periodic_x(false), span_rule(SPAN_INSIDE),
     join_rhombus(false), segmentation_rule(SEG_RELIEF), bin_wanted(0.0), bins_unknown(false),
-    incline(MY_PI / 3.0), delamination_length(0.5), analysed_step(-1), nmax(0), maxbond(0), xall(nullptr), nstored(nullptr),
+    incline(MY_PI / 3.0), delamination_length(0.5), analysed_step(-1), nmax(0), maxbond(0), nstored(nullptr),
     stored_partner(nullptr), stored_type(nullptr), crack_of_atom(nullptr), maxlocal(0),
     local_rows(nullptr), nlocal_rows(0), local_rows_current(false), profile_rows(nullptr)
 {
@@ -382,7 +382,6 @@ int ComputeCrackCluster::interface_index(int bin, int what) const
 ComputeCrackCluster::~ComputeCrackCluster()
 {
   memory->destroy(vector);
-  memory->destroy(xall);
   memory->destroy(nstored);
   memory->destroy(stored_partner);
   memory->destroy(stored_type);
@@ -465,7 +464,7 @@ void ComputeCrackCluster::init()
   find_rows();
 
   // per atom: position, count, then (partner, type) of every stored bond
-  comm_forward = 4 + 2 * atom->bond_per_atom;
+  comm_forward = 1 + 2 * atom->bond_per_atom;
   analysed_step = -1;
 }
 
@@ -619,12 +618,10 @@ void ComputeCrackCluster::grow_peratom()
   if (atom->nmax > nmax || bpa != maxbond) {
     nmax = atom->nmax;
     maxbond = bpa;
-    memory->destroy(xall);
-    memory->destroy(nstored);
+      memory->destroy(nstored);
     memory->destroy(stored_partner);
     memory->destroy(stored_type);
     memory->destroy(crack_of_atom);
-    memory->create(xall, nmax, 3, "crack/cluster:xall");
     memory->create(nstored, nmax, "crack/cluster:nstored");
     memory->create(stored_partner, nmax, bpa, "crack/cluster:stored_partner");
     memory->create(stored_type, nmax, bpa, "crack/cluster:stored_type");
@@ -742,15 +739,13 @@ void ComputeCrackCluster::analyse()
 }
 
 /* ----------------------------------------------------------------------
-   positions and stored bonds of the ghosts, from their owners: ghost positions are not current
-   at the end of a step whose integrator moves atoms in final_integrate
+   the stored bonds of the ghosts, from their owners (LAMMPS communicates positions, not bonds)
 ------------------------------------------------------------------------- */
 
 void ComputeCrackCluster::gather_ghost_bonds()
 {
   grow_peratom();
   for (int i = 0; i < atom->nlocal; ++i) {
-    for (int d = 0; d < 3; ++d) xall[i][d] = atom->x[i][d];
     nstored[i] = atom->num_bond[i];
     for (int m = 0; m < nstored[i]; ++m) {
       stored_partner[i][m] = atom->bond_atom[i][m];
@@ -865,7 +860,7 @@ double ComputeCrackCluster::measure_broken_spring(int i, int j, double l0, doubl
   int from;
   double delta[3];
   const double r = spring_delta(i, j, delta, from);
-  for (int d = 0; d < 3; ++d) mid[d] = xall[from][d] + 0.5 * delta[d];
+  for (int d = 0; d < 3; ++d) mid[d] = atom->x[from][d] + 0.5 * delta[d];
   domain->remap(mid);
   return crack::crack_area(r * r, l0);
 }
@@ -882,8 +877,9 @@ double ComputeCrackCluster::spring_delta(int i, int j, double *delta, int &from)
   const int to = from == i ? j : i;
   // closest_image() has the same signature in every supported LAMMPS version
   double image[3];
-  domain->closest_image(xall[from], xall[to], image);
-  for (int d = 0; d < 3; ++d) delta[d] = image[d] - xall[from][d];
+  double **x = atom->x;
+  domain->closest_image(x[from], x[to], image);
+  for (int d = 0; d < 3; ++d) delta[d] = image[d] - x[from][d];
   return std::sqrt(delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2]);
 }
 
@@ -901,8 +897,8 @@ void ComputeCrackCluster::deposit_profile(int i, int j, int type)
   const double r = spring_delta(i, j, delta, from);
   const int spring = spring_of[type];
   const double r0 = bond->lattice_spacing(spring), l0 = bond->rest_length(spring);
-  const double xa = xall[from][0] + std::min(0.0, delta[0]);
-  const double xb = xall[from][0] + std::max(0.0, delta[0]);
+  const double xa = atom->x[from][0] + std::min(0.0, delta[0]);
+  const double xb = atom->x[from][0] + std::max(0.0, delta[0]);
   const double scale = work.force_scale;
   auto &sums = work.profile;
   bool fits = true;
@@ -919,7 +915,7 @@ void ComputeCrackCluster::deposit_profile(int i, int j, int type)
     });
     const double strain = load::span_strain(xb - xa, r0);
     const double shrinkage = load::free_shrinkage(r0, l0);
-    const int row = rows.of(xall[from][1] + 0.5 * delta[1]);
+    const int row = rows.of(atom->x[from][1] + 0.5 * delta[1]);
     bins.for_each_overlap(xa, xb, [&](int b, double f) {
       add(profile_index(row, b, R_STRAIN), strain * f);
       add(profile_index(row, b, R_SHRINKAGE), shrinkage * f);
@@ -937,7 +933,7 @@ void ComputeCrackCluster::deposit_profile(int i, int j, int type)
 
 void ComputeCrackCluster::deposit_interface(int ply_atom, int what)
 {
-  double x[3] = {xall[ply_atom][0], xall[ply_atom][1], xall[ply_atom][2]};
+  double x[3] = {atom->x[ply_atom][0], atom->x[ply_atom][1], atom->x[ply_atom][2]};
   domain->remap(x);
   work.profile.add(interface_index(bins.of(x[0]), what), 1.0);
 }
@@ -1235,24 +1231,12 @@ void ComputeCrackCluster::fill_local_rows()
 
 /* ---------------------------------------------------------------------- */
 
-int ComputeCrackCluster::pack_forward_comm(int n, int *list, double *buf, int pbc_flag, int *pbc)
+int ComputeCrackCluster::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                           int * /*pbc*/)
 {
-  double shift[3] = {0.0, 0.0, 0.0};
-  if (pbc_flag) {
-    if (domain->triclinic == 0) {
-      shift[0] = pbc[0] * domain->xprd;
-      shift[1] = pbc[1] * domain->yprd;
-      shift[2] = pbc[2] * domain->zprd;
-    } else {
-      shift[0] = pbc[0] * domain->xprd + pbc[5] * domain->xy + pbc[4] * domain->xz;
-      shift[1] = pbc[1] * domain->yprd + pbc[3] * domain->yz;
-      shift[2] = pbc[2] * domain->zprd;
-    }
-  }
   int m = 0;
   for (int ii = 0; ii < n; ++ii) {
     const int j = list[ii];
-    for (int d = 0; d < 3; ++d) buf[m++] = xall[j][d] + shift[d];
     buf[m++] = nstored[j];
     for (int k = 0; k < nstored[j]; ++k) {
       buf[m++] = ubuf(stored_partner[j][k]).d;
@@ -1262,11 +1246,12 @@ int ComputeCrackCluster::pack_forward_comm(int n, int *list, double *buf, int pb
   return m;
 }
 
+/* ---------------------------------------------------------------------- */
+
 void ComputeCrackCluster::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; ++i) {
-    for (int d = 0; d < 3; ++d) xall[i][d] = buf[m++];
     nstored[i] = (int) buf[m++];
     for (int k = 0; k < nstored[i]; ++k) {
       stored_partner[i][k] = (tagint) ubuf(buf[m++]).i;

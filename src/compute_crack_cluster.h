@@ -95,9 +95,9 @@ class ComputeCrackCluster : public Compute {
 
   bigint analysed_step;
 
-  // per atom, owned and ghost: position and the bonds stored with it
+  // per atom, owned and ghost: the bonds stored with it (ghosts' positions are LAMMPS's own,
+  // current at the end of a step also under fix gear, which corrects them in final_integrate)
   int nmax, maxbond;
-  double **xall;
   int *nstored;
   tagint **stored_partner;
   int **stored_type;

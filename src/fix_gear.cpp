@@ -30,15 +30,21 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_store_atom.h"
+#include "fix_viscous.h"
 #include "force.h"
 #include "group.h"
+#include "input.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
+#include "output.h"
 #include "update.h"
 
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <regex>
+#include <string>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -46,11 +52,33 @@ namespace gear = pyrocrack::gear;
 
 static constexpr double UNKNOWN = std::numeric_limits<double>::quiet_NaN();
 
+namespace {
+
+// what the user types to run past the stability limit: a deck that sets the keyword from an
+// index variable (stability ${name}) takes -var name warn on the command line
+std::string how_to_warn(const std::string &line, const char *fix_id)
+{
+  std::smatch match;
+  static const std::regex from_variable(R"(\bstability\s+\$(?:\{(\w+)\}|(\w)))");
+  if (std::regex_search(line, match, from_variable))
+    return fmt::format("-var {} warn (the variable sets fix {}'s keyword stability)",
+                       match[1].matched ? match[1].str() : match[2].str(), fix_id);
+  return fmt::format("fix {} ... stability warn", fix_id);
+}
+
+// fix viscous keeps its gamma per type protected; a pointer to the member, named through a
+// derived class, reads it without a copy of its parser
+struct ViscousGamma : FixViscous {
+  static const double *of(FixViscous *fix) { return fix->*(&ViscousGamma::gamma); }
+};
+
+}    // namespace
+
 /* ---------------------------------------------------------------------- */
 
 FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), order(4), reset_flag(0), stability_error(1), reported_limit(0.0),
-    law(gear::ForceLaw::position), deriv(nullptr), dt_state(0.0), stale(true), first_step(true),
+    law(gear::ForceLaw::position), deriv(nullptr), dt_state(0.0), stale(true), first_step(true), nonfinite(false),
     reference(nullptr), reference_valid(false)
 {
   if (narg < 3) utils::missing_cmd_args(FLERR, "fix gear", error);
@@ -87,12 +115,15 @@ FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
       else
         error->all(FLERR, iarg + 1, "Fix gear: stability must be error or warn, not {}",
                    arg[iarg + 1]);
+      // the command as written, before variable substitution
+      stability_hint = how_to_warn(utils::point_to_error(input, Error::NOPOINTER), id);
       iarg += 2;
     } else {
       error->all(FLERR, iarg, "Fix gear: unknown keyword {}", arg[iarg]);
     }
   }
 
+  if (stability_hint.empty()) stability_hint = how_to_warn("", id);
   c = gear::corrector(order, law);
   nvalues = (order - 1) * 3;
   time_integrate = 1;
@@ -139,7 +170,8 @@ void FixGear::post_run()
   reference_valid = true;
 }
 
-// atoms of the group whose position or velocity is not what the last run ended with; positions
+// atoms of the group that the last run integrated and whose position or velocity is not what it
+// ended with; positions
 // are compared unwrapped, to round-off of the box size (setup wraps them into the box again)
 bigint FixGear::moved_since_last_run()
 {
@@ -147,7 +179,8 @@ bigint FixGear::moved_since_last_run()
   const double tolerance = 1e-10 * (domain->xprd + domain->yprd + domain->zprd);
   bigint mine = 0, all = 0;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (!(atom->mask[i] & groupbit)) continue;
+    // atoms created since (their derivatives unknown) are initialised on their own
+    if (!(atom->mask[i] & groupbit) || std::isnan(deriv[i][0])) continue;
     double unwrapped[3];
     domain->unmap(x[i], atom->image[i], unwrapped);
     bool changed = false;
@@ -235,11 +268,28 @@ void FixGear::setup(int /*vflag*/)
 }
 
 /* ----------------------------------------------------------------------
-   the largest stable timestep u*(order, c0) / omega_max, with the highest frequency of the
-   bond network as the bond style estimates it (bond_style spring/weibull offers it; other
-   styles do not, and then nothing is checked). Damping lowers the limit further (at a damping
-   ratio of 0.02 by 7 % for order 4), hence the warning from 90 % of the undamped limit.
+   the largest stable timestep u*(order, c0, zeta) / omega_max, with the highest frequency of
+   the bond network as the bond style estimates it (bond_style spring/weibull offers it; other
+   styles do not, and then nothing is checked) and the largest damping ratio
+   zeta = gamma / (2 m omega_max) that a fix viscous applies to this fix's atoms (damping
+   lowers the limit: at zeta = 0.02 by 7 % for order 4)
 ------------------------------------------------------------------------- */
+
+double FixGear::damping_ratio(double omega) const
+{
+  double most = 0.0;
+  for (auto *fix : modify->get_fix_by_style("^viscous$")) {
+    const double *gamma = ViscousGamma::of(dynamic_cast<FixViscous *>(fix));
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!(atom->mask[i] & groupbit) || !(atom->mask[i] & fix->groupbit)) continue;
+      const double mass = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+      if (mass > 0.0) most = std::max(most, gamma[atom->type[i]] / (2.0 * mass * omega));
+    }
+  }
+  double all = 0.0;
+  MPI_Allreduce(&most, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  return all * force->ftm2v;
+}
 
 void FixGear::check_timestep()
 {
@@ -248,27 +298,29 @@ void FixGear::check_timestep()
   int dim = -1;
   const auto *omega = static_cast<double *>(bond->extract("omega_max", dim));
   if (!omega || dim != 0 || !(*omega > 0.0)) return;
-  const double limit = (double) gear::stability_limit(order, law, 0.0L) / *omega;
+  const double zeta = damping_ratio(*omega);
+  const double limit = (double) gear::stability_limit(order, law, zeta) / *omega;
   const double dt = update->dt;
+  const std::string damping = zeta > 0.0 ? fmt::format("damping ratio {:.4g} from fix viscous", zeta)
+                                         : std::string("undamped");
   if (comm->me == 0 && limit != reported_limit)
     utils::logmesg(lmp,
-                   "Fix gear {}: order {} c0 {} is stable for timestep < {:.6g} (undamped; "
-                   "highest frequency of the bonds omega_max = {:.6g})\n",
+                   "Fix gear {}: order {} c0 {} is stable for timestep < {:.6g} ({}; highest "
+                   "frequency of the bonds omega_max = {:.6g})\n",
                    id, order, law == gear::ForceLaw::position ? "position" : "velocity", limit,
-                   *omega);
+                   damping, *omega);
   reported_limit = limit;
   if (dt > limit && stability_error)
     error->all(FLERR, Error::NOLASTLINE,
                "Fix gear {}: timestep {} is beyond the stability limit {:.6g} of the order {} "
                "scheme for this bond network (omega_max = {:.6g}, from bond style "
-               "spring/weibull; damping lowers the limit further): use timestep < {:.4g}, or "
-               "fix gear stability warn to run anyway",
-               id, dt, limit, order, *omega, 0.9 * limit);
+               "spring/weibull; {}): use timestep < {:.4g}, or run anyway with {}",
+               id, dt, limit, order, *omega, damping, 0.9 * limit, stability_hint);
   if (dt > 0.9 * limit && comm->me == 0)
     error->warning(FLERR,
-                   "Fix gear {}: timestep {} is {:.0f} % of the undamped stability limit {:.6g} "
-                   "of the order {} scheme; damping lowers the limit (docs: fix gear, stability)",
-                   id, dt, 100.0 * dt / limit, limit, order);
+                   "Fix gear {}: timestep {} is {:.0f} % of the stability limit {:.6g} of the "
+                   "order {} scheme ({}; docs: fix gear, stability)",
+                   id, dt, 100.0 * dt / limit, limit, order, damping);
 }
 
 /* ----------------------------------------------------------------------
@@ -392,15 +444,33 @@ template <int N, int DIM> void FixGear::predict()
 
 void FixGear::final_integrate()
 {
-  const bool finite = (this->*correct_kernel)();
+  nonfinite |= !(this->*correct_kernel)();
+  // the corrector moved the owned atoms after the step's communication: the ghosts follow, so
+  // that every compute, dump and fix at the end of the step sees the corrected positions
+  comm->forward_comm();
+  if (finiteness_check_due()) check_finite();
+}
 
-  // one integer reduction per step, so that all ranks stop together and before a non-finite
-  // coordinate reaches the neighbour binning
-  int bad = finite ? 0 : 1, anybad = 0;
+// A non-finite value stays non-finite, so the ranks need to agree only before it could do harm:
+// before the next step that may rebuild the neighbour lists (binning a NaN), before output, at
+// the end of the run, and at least every CHECK_EVERY steps so that a diverged run stops soon.
+// With neigh_modify every 10 that is one collective in ten steps.
+bool FixGear::finiteness_check_due() const
+{
+  constexpr bigint CHECK_EVERY = 100;
+  const int next = neighbor->ago + 1;
+  const bigint step = update->ntimestep;
+  return (next >= neighbor->delay && next % neighbor->every == 0) || step >= update->laststep ||
+      step == output->next || step % CHECK_EVERY == 0;
+}
+
+void FixGear::check_finite()
+{
+  int bad = nonfinite ? 1 : 0, anybad = 0;
   MPI_Allreduce(&bad, &anybad, 1, MPI_INT, MPI_MAX, world);
   if (anybad)
     error->all(FLERR, Error::NOLASTLINE,
-               "Fix gear {}: non-finite position or velocity at step {}; the timestep {} is "
+               "Fix gear {}: non-finite position or velocity by step {}; the timestep {} is "
                "probably beyond the stability limit of the order {} scheme (see the fix gear "
                "documentation), or the forces diverged",
                id, update->ntimestep, update->dt, order);

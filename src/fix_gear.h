@@ -34,6 +34,7 @@ FixStyle(gear,FixGear);
 #include "pyrocrack_gear.h"
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -71,6 +72,7 @@ class FixGear : public Fix {
   int reset_flag;           // 1: re-initialise the derivatives at the start of every run
   int stability_error;      // 1: a timestep past the estimated stability limit is an error
   double reported_limit;    // the limit last written to the log (reported again when it changes)
+  std::string stability_hint;    // what the user types to run past the limit anyway
   pyrocrack::gear::ForceLaw law;
   std::array<double, pyrocrack::gear::max_values> c;
 
@@ -81,6 +83,7 @@ class FixGear : public Fix {
   std::vector<double> scale_of_type;    // dt^2 / (2 m) per atom type, for the corrector
   bool stale;                       // all derivatives must be re-initialised at the next step
   bool first_step;                  // the next initial_integrate is the first of a run
+  bool nonfinite;                   // a corrected value on this rank was not finite
   class FixStoreAtom *reference;    // x (unwrapped) and v of each atom at the end of the last run
   bool reference_valid;             // a run has ended since this fix was made (or read back)
 
@@ -92,6 +95,9 @@ class FixGear : public Fix {
   void update_type_scales();
   void initialise_derivatives();
   void check_timestep();
+  bool finiteness_check_due() const;
+  void check_finite();
+  double damping_ratio(double omega) const;
   bigint moved_since_last_run();
   void rescale(double);
   template <int N, int DIM> void predict();

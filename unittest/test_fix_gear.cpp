@@ -159,9 +159,10 @@ TEST_F(FixGearTest, NonFiniteStateStopsWithAnError)
 {
   const double limit = (double) gear::stability_limit(4, gear::ForceLaw::position, 0.0);
   oscillator("", 0.0, 3 * limit);
+  // found within 100 steps of diverging, although the neighbour lists are never rebuilt
   EXPECT_LAMMPS_ERROR(command("run 100000"),
-                      "Fix gear int: non-finite position or velocity at step [0-9]+; the "
-                      "timestep .* is probably beyond the stability limit");
+                      "Fix gear int: non-finite position or velocity by step [0-9]?[0-9]?[0-9]; "
+                      "the timestep .* is probably beyond the stability limit");
 }
 
 // Every order and coefficient set converges with the order derived in pyrocrack_gear.h, with
@@ -325,6 +326,31 @@ TEST_F(FixGearTest, ChangesBetweenRunsReinitialiseTheDerivatives)
   EXPECT_EQ(x1(), continued);
 }
 
+// atoms created between runs get derivatives of their own; the others keep theirs (the run
+// continues as if nothing had been created: the new atom is far away and feels no force)
+TEST_F(FixGearTest, CreatedAtomsAloneAreInitialised)
+{
+  oscillator("order 4", 0.1, 0.02);
+  command("run 200");
+  const double continued = x1();
+  oscillator("order 4", 0.1, 0.02);
+  command("run 100");
+  command("create_atoms 1 single 1000 1000 1000");
+  command("log created.log");
+  command("run 100");
+  command("log none");
+  std::ifstream file("created.log");
+  const std::string log((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  std::remove("created.log");
+  EXPECT_EQ(x1(), continued);
+  EXPECT_EQ(log.find("re-initialised"), std::string::npos) << log;
+  // the new atom's spring/self anchor is the origin: it moves as an oscillator started there
+  const double created = evaluate("x[2]");
+  oscillator("order 4", 0.1, 0.02, 1000.0);
+  command("run 100");
+  EXPECT_EQ(created, x1());
+}
+
 // per-atom masses (rmass) and per-type masses give the same arithmetic
 TEST_F(FixGearTest, PerAtomMass)
 {
@@ -413,11 +439,12 @@ TEST_F(FixGearTest, TwoDimensionsAndPostForceFixes)
   EXPECT_EQ(flat, slab);
 }
 
-// A spring/weibull lattice tells fix gear its highest frequency; a timestep past the undamped
-// u*(N, c0) / omega_max is an error that names the limit, unless `stability warn`. The limit is
-// real: damped as the paper's scene (fix viscous 1, zeta = 1 / (2 omega_max)), the lattice under
-// order 4 is stable just below u*(zeta) / omega_max and blows up just above. (Undamped, the
-// order 4 and 5 schemes drift at any dt, fast from u ~ 0.9: docs/fix_gear.rst.)
+// A spring/weibull lattice tells fix gear its highest frequency, and fix viscous its damping; a
+// timestep past u*(N, c0, zeta) / omega_max is an error that names the limit and what to type
+// to run anyway, unless `stability warn`. The limit is real: damped as the paper's scene (fix
+// viscous 1, zeta = 1 / (2 omega_max)), the lattice under order 4 is stable just below
+// u*(zeta) / omega_max and blows up just above. (Undamped, the order 4 and 5 schemes drift at
+// any dt, fast from u ~ 0.9: docs/fix_gear.rst.)
 TEST_F(FixGearTest, TimestepPastTheLatticeLimitIsAnError)
 {
   auto lattice = [&](const std::string &gear_args, double dt) {
@@ -448,20 +475,31 @@ TEST_F(FixGearTest, TimestepPastTheLatticeLimitIsAnError)
   const double omega = std::sqrt(6 * 100.0);
   for (auto law : {gear::ForceLaw::position, gear::ForceLaw::velocity}) {
     const std::string args = fmt::format("order 4 c0 {}", law_name(law));
-    const double limit = (double) gear::stability_limit(4, law, 0.0L) / omega;
-    lattice(args, 1.01 * limit);
+    const double zeta = 1.0 / (2 * omega);
+    const double damped = (double) gear::stability_limit(4, law, zeta) / omega;
+    const double undamped = (double) gear::stability_limit(4, law, 0.0L) / omega;
+    ASSERT_LT(1.01 * damped, undamped);
+    // past the damped limit, below the undamped one: the damping is seen
+    lattice(args, 1.01 * damped);
     EXPECT_LAMMPS_ERROR(command("run 10"),
                         fmt::format("timestep .* is beyond the stability limit {:.6g} of the "
-                                    "order 4 scheme .*omega_max = {:.6g}",
-                                    limit, omega));
-    const double damped = (double) gear::stability_limit(4, law, 1.0L / (2 * omega)) / omega;
+                                    "order 4 scheme .*omega_max = {:.6g}, from bond style "
+                                    "spring/weibull; damping ratio {:.4g} from fix viscous\\): "
+                                    "use timestep < .*, or run anyway with fix int \\.\\.\\. "
+                                    "stability warn",
+                                    damped, omega, zeta));
+    // a deck that sets the keyword from a variable is told the variable
+    lattice(args, 1.01 * damped);
+    command("variable check index error");
+    command("unfix int");
+    command("fix int all gear " + args + " stability ${check}");
+    EXPECT_LAMMPS_ERROR(command("run 10"), "or run anyway with -var check warn");
     EXPECT_GT(growth(args + " stability warn", 1.02 * damped), 1e6) << law_name(law);
     EXPECT_LT(growth(args, 0.98 * damped), 10.0) << law_name(law);
   }
 }
 
-// From 90 % of the undamped limit the fix warns (damping lowers the limit, and fix gear cannot
-// see the damping of other fixes); below, it only reports the limit.
+// From 90 % of the limit the fix warns; below, it only reports the limit.
 TEST_F(FixGearTest, TimestepNearTheLatticeLimitIsAWarning)
 {
   const double omega = std::sqrt(6 * 100.0);
@@ -480,8 +518,8 @@ TEST_F(FixGearTest, TimestepNearTheLatticeLimitIsAWarning)
   };
   const std::string warned = log_of_setup(0.95);
   EXPECT_TRUE(std::regex_search(
-      warned, std::regex(fmt::format("WARNING: Fix gear int: timestep .* is 95 % of the undamped "
-                                     "stability limit {:.6g} of the order 4 scheme",
+      warned, std::regex(fmt::format("WARNING: Fix gear int: timestep .* is 95 % of the "
+                                     "stability limit {:.6g} of the order 4 scheme \\(undamped",
                                      limit))))
       << warned;
   const std::string quiet = log_of_setup(0.85);

@@ -22,10 +22,11 @@ the rows are LAMMPS's timing breakdown in ns per atom-step; memory = peak reside
 the process / atoms.
 
 With several `--lmp NAME=PATH` (e.g. a LAMMPS with and without cmake/patches) every variant runs
-with every binary, all interleaved.
+with every binary, all interleaved; with `--ranks 1,2` every variant at each rank count (mpirun;
+the rows are then the ranks' average time per atom-step of the whole system).
 
 Usage: /usr/bin/python3 benchmarks/scene/run.py [--lmp [NAME=]build/bin/lmp ...] [--nx 800 --ny 20]
-       [--steps 5000] [--repeats 5] [--variants a,b,...] [--json FILE]
+       [--steps 5000] [--repeats 5] [--variants a,b,...] [--ranks 1,2,...] [--json FILE]
 """
 import argparse
 import json
@@ -96,12 +97,15 @@ VARIANTS = {
 }
 
 
-def run(lmp, deck, extra, work, args):
+def run(lmp, deck, extra, work, args, ranks=1):
     log = work / "log.scene"
-    command = [lmp, "-in", str(deck), "-log", str(log), "-screen", "none", "-nocite",
+    launcher = [] if ranks == 1 else [os.environ.get("PYROCRACK_MPIEXEC", "mpirun"), "-np",
+                                      str(ranks), "--oversubscribe"]
+    command = launcher + [lmp, "-in", str(deck), "-log", str(log), "-screen", "none", "-nocite",
                "-var", "nx", str(args.nx), "-var", "ny", str(args.ny),
                "-var", "steps", str(args.steps)] + extra
-    process = subprocess.Popen(command, cwd=work)
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    process = subprocess.Popen(command, cwd=work, env=env)
     _, status, usage = os.wait4(process.pid, 0)
     if os.waitstatus_to_exitcode(status) != 0:
         raise RuntimeError(f"{' '.join(command)} failed; see {log}")
@@ -126,6 +130,7 @@ def main():
     parser.add_argument("--steps", type=int, default=5000)
     parser.add_argument("--repeats", type=int, default=5)
     parser.add_argument("--variants", default=",".join(VARIANTS))
+    parser.add_argument("--ranks", default="1", help="comma-separated MPI rank counts")
     parser.add_argument("--json", help="write every measurement to this file")
     args = parser.parse_args()
     names = args.variants.split(",")
@@ -134,8 +139,10 @@ def main():
         parser.error(f"unknown variant {', '.join(unknown)} (have: {', '.join(VARIANTS)})")
     binaries = dict(b.split("=", 1) if "=" in b else ("", b) for b in
                     args.lmp or [os.environ.get("PYROCRACK_LMP", str(TOP / "build/bin/lmp"))])
-    keys = [(b, n) for b in binaries for n in names]
-    label = lambda key: f"{key[0]}:{key[1]}" if key[0] else key[1]
+    ranks = [int(r) for r in args.ranks.split(",")]
+    keys = [(b, n, r) for b in binaries for n in names for r in ranks]
+    label = lambda key: ((f"{key[0]}:" if key[0] else "") + key[1] +
+                         (f" np {key[2]}" if len(ranks) > 1 or key[2] != 1 else ""))
     results = {key: [] for key in keys}
     with tempfile.TemporaryDirectory() as tmp:
         work = pathlib.Path(tmp)
@@ -145,16 +152,16 @@ def main():
             decks[name].write_text(VARIANTS[name][0](DECK.read_text()))
         for _ in range(args.repeats):
             for key in keys:
-                binary, name = key
+                binary, name, nprocs = key
                 results[key].append(run(binaries[binary], decks[name], VARIANTS[name][1], work,
-                                        args))
+                                        args, nprocs))
     print(f"{args.nx} x {args.ny}, {args.steps} steps, {args.repeats} rounds; medians "
           "(ns per atom-step per row)")
     print(f"{'variant':28s} {'Matom-step/s':>12s} {'x stock':>8s} " +
           " ".join(f"{r:>7s}" for r in ROWS) + f" {'B/atom':>7s}")
     for key, runs in results.items():
         med = {k: statistics.median(r[k] for r in runs) for k in runs[0]}
-        stock_runs = results.get((key[0], "stock"))
+        stock_runs = results.get((key[0], "stock", key[2]))
         ratio = " " * 8
         if stock_runs:
             reference = statistics.median(r["Matom_steps_per_s"] for r in stock_runs)
