@@ -1114,12 +1114,12 @@ void ComputeCrackCluster::fill_global_vector(const double *total, const double *
   vector[V_DELAM_BOTTOM] = total[S_IFACE_BOTTOM_BROKEN];
   vector[V_DELAM_BOTTOM_LENGTH] = bottom_length;
   const double spacing = by_relief
-      ? (work.relief.empty() ? 0.0
+      ? (work.relief.empty() ? crack::mean_spacing(0.0, 0.0, 0.0, periodic_x ? l : 0.0)
                              : crack::mean_spacing(work.relief.front().x, work.relief.back().x,
                                                    nrelief, periodic_x ? l : 0.0))
       : crack::mean_spacing(-maxima[M_SEG_MINUS_XMIN], maxima[M_SEG_XMAX], total[S_NSEG],
                             periodic_x ? l : 0.0);
-  vector[V_SPACING] = ratio(spacing, t);
+  vector[V_SPACING] = t > 0.0 ? spacing / t : spacing;
   vector[V_THICKNESS] = t;
   vector[V_LENGTH] = l;
   vector[V_PIECES] = network_pieces[0];

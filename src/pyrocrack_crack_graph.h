@@ -30,6 +30,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <unordered_map>
 #include <utility>
@@ -81,8 +82,11 @@ inline double open_area(double area, double stress_free, double closed)
 // positions in an open ply; a periodic ply of length l is a ring with l / nseg per crack.
 inline double mean_spacing(double xmin, double xmax, double nseg, double periodic_length = 0.0)
 {
-  if (periodic_length > 0.0) return nseg > 0.0 ? periodic_length / nseg : 0.0;
-  return nseg > 1.0 ? (xmax - xmin) / (nseg - 1.0) : 0.0;
+  // undefined (NaN) without two cracks (one on a periodic line): not 0, which an average
+  // over samples would take for a spacing
+  constexpr double undefined = std::numeric_limits<double>::quiet_NaN();
+  if (periodic_length > 0.0) return nseg > 0.0 ? periodic_length / nseg : undefined;
+  return nseg > 1.0 ? (xmax - xmin) / (nseg - 1.0) : undefined;
 }
 
 enum Side : unsigned { TOP = 1, BOTTOM = 2, LEFT = 4, RIGHT = 8, ALL_SIDES = 15 };

@@ -40,7 +40,15 @@ class ComputeCrackClusterTest : public LammpsTest {
       group right region right
     )");
   }
-  double out(int n) { return evaluate(fmt::format("c_cc[{}]", n)); }
+  double out(int n) { return element("cc", n); }
+  // element n (1-based) of a compute's global vector, read from the compute: a LAMMPS variable
+  // cannot hold the NaN of an undefined element (the spacing without two cracks)
+  double element(const std::string &id, int n)
+  {
+    Compute *compute = lmp->modify->get_compute_by_id(id);
+    compute->compute_vector();
+    return compute->vector[n - 1];
+  }
   void analyse(const std::string &options)
   {
     command("compute cc all crack/cluster " + options);
@@ -192,8 +200,12 @@ TEST_F(ComputeCrackClusterTest, ReusedStorageGivesWhatAFreshComputeGives)
     command("compute fresh all crack/cluster " + options);
     command("run 0 post no");
     EXPECT_GT(out(2), 0.0);    // broken springs
-    for (int n = 1; n <= 32; ++n)
-      EXPECT_EQ(out(n), evaluate(fmt::format("c_fresh[{}]", n))) << "element " << n << change;
+    for (int n = 1; n <= 32; ++n) {
+      const double reused = out(n), fresh = element("fresh", n);
+      // the same, or both undefined (the spacing without two cracks is NaN)
+      EXPECT_TRUE(reused == fresh || (std::isnan(reused) && std::isnan(fresh)))
+          << "element " << n << change << ": " << reused << " against " << fresh;
+    }
     command("uncompute fresh");
   }
 }

@@ -184,9 +184,9 @@ TEST(CrackGraph, StressFreeAreaIsTheRectangleBetweenBoundaryRows)
   EXPECT_NEAR(stress_free_area(lat.nx, lat.ny, l0 * l0, true), (ytop - ybot) * lat.nx * l0, 1e-12);
   EXPECT_DOUBLE_EQ(open_area(10.0, 7.0, 1.0), 2.0);
   EXPECT_DOUBLE_EQ(mean_spacing(2.0, 8.0, 4.0), 2.0);
-  EXPECT_DOUBLE_EQ(mean_spacing(2.0, 2.0, 1.0), 0.0);
+  EXPECT_TRUE(std::isnan(mean_spacing(2.0, 2.0, 1.0)));    // undefined, not 0
   EXPECT_DOUBLE_EQ(mean_spacing(2.0, 8.0, 4.0, 20.0), 5.0);
-  EXPECT_DOUBLE_EQ(mean_spacing(0.0, 0.0, 0.0, 20.0), 0.0);
+  EXPECT_TRUE(std::isnan(mean_spacing(0.0, 0.0, 0.0, 20.0)));
 }
 
 TEST(CrackGraph, SidesMakeSegmentationAndOpenCracks)

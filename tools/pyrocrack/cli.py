@@ -66,10 +66,14 @@ def cmd_average(args):
     if tables.unfinished:    # the table itself says so: its first line
         print("# with unfinished samples: " + ", ".join(f"{n} ({why})"
                                                        for n, why in tables.unfinished))
-    print(" ".join([args.x] + [f"{y} {y}_stderr" for y in args.y]))
+    # a quantity that some samples leave undefined somewhere gets the count of those defining it
+    counted = [y for y in args.y if result.partly_defined(y)]
+    print(" ".join([args.x] + [f"{y} {y}_stderr" for y in args.y]
+                   + [f"{y}_samples" for y in counted]))
     for i, xv in enumerate(result.x):
         print(" ".join([f"{xv:.8g}"] + [f"{result.mean[y][i]:.8g} {result.error[y][i]:.8g}"
-                                        for y in args.y]))
+                                        for y in args.y]
+                       + [str(int(result.defined[y][i])) for y in counted]))
     return 0
 
 

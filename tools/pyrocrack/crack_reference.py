@@ -199,10 +199,11 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     nseg = len(relief_x) if segmentation == "relief" else len(seg)
     if segmentation == "relief":
         seg_x = relief_x
+    # undefined (NaN) without two cracks (one if periodic), as the compute has it
     if periodic_length:
-        spacing = l / nseg if nseg else 0.0
+        spacing = l / nseg if nseg else math.nan
     else:
-        spacing = (seg_x[-1] - seg_x[0]) / (nseg - 1) if nseg > 1 else 0.0
+        spacing = (seg_x[-1] - seg_x[0]) / (nseg - 1) if nseg > 1 else math.nan
     vector = {
         "nbonds": len(matrix_springs), "nbroken": len(cracks),
         "fraction": len(cracks) / len(matrix_springs) if matrix_springs else 0.0,

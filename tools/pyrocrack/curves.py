@@ -149,7 +149,28 @@ def load_ensemble(folder, columns=(), unfinished=False):
 
 def ensemble_average(tables, x, y):
     """Mean and standard error of y over samples, interpolated onto the x values of the first
-    sample in the range of x that every sample covers (x must not decrease in any sample)."""
+    sample in the range of x that every sample covers (x must not decrease in any sample).
+    Where y is undefined in a sample (NaN: the compute's spacing before two cracks) the mean
+    and error are over the samples that define it, NaN where none does (samples_defining says
+    how many)."""
+    grid, values = interpolated(tables, x, y)
+    count = np.isfinite(values).sum(axis=0)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mean = np.where(count > 0, np.nansum(values, axis=0) / np.maximum(count, 1), np.nan)
+        spread = np.sqrt(np.nansum((values - mean) ** 2, axis=0) / np.maximum(count - 1, 1))
+    error = np.where(count > 1, spread / np.sqrt(np.maximum(count, 1)),
+                     np.where(count == 1, 0.0, np.nan))
+    return grid, mean, error
+
+
+def samples_defining(tables, x, y):
+    """How many samples define y at each point of ensemble_average's grid."""
+    return np.isfinite(interpolated(tables, x, y)[1]).sum(axis=0)
+
+
+def interpolated(tables, x, y):
+    """The common x grid of ensemble_average and every sample's y on it (NaN where a sample's
+    y is undefined next to the grid point)."""
     if any(np.any(np.diff(t[x]) < 0) for t in tables):
         raise InputError(f"{x} decreases in a sample: it cannot be the abscissa")
     low = max(t[x][0] for t in tables)
@@ -157,10 +178,8 @@ def ensemble_average(tables, x, y):
     grid = tables[0][x][(tables[0][x] >= low) & (tables[0][x] <= high)]
     if len(grid) == 0:
         raise InputError(f"the samples share no range of {x}")
-    curves = np.array([np.interp(grid, t[x], t[y]) for t in tables])
-    mean = curves.mean(axis=0)
-    error = curves.std(axis=0, ddof=1) / np.sqrt(len(tables)) if len(tables) > 1 else 0 * mean
-    return grid, mean, error
+    return grid, np.array([np.interp(grid, t[x], np.asarray(t[y], dtype=float))
+                           for t in tables])
 
 
 def read_temperature(path):
@@ -213,6 +232,11 @@ class EnsembleCurves:
     mean: dict
     error: dict
     unfinished: int = 0    # of the samples, how many were not finished (load_ensemble's option)
+    defined: dict = dataclasses.field(default_factory=dict)    # y -> samples defining it per x
+
+    def partly_defined(self, y):
+        """Whether some samples leave y undefined somewhere (the mean is over fewer there)."""
+        return y in self.defined and bool(np.any(self.defined[y] < self.samples))
 
     def legend(self):
         extra = f", {self.unfinished} unfinished" if self.unfinished else ""
@@ -224,7 +248,8 @@ def average_ensemble(tables, label, x, ys):
     grid = results[ys[0]][0]
     return EnsembleCurves(label, len(tables), grid, {y: r[1] for y, r in results.items()},
                           {y: r[2] for y, r in results.items()},
-                          len(getattr(tables, "unfinished", ())))
+                          len(getattr(tables, "unfinished", ())),
+                          {y: samples_defining(tables, x, y) for y in ys})
 
 
 def panel_grid(count):
@@ -271,6 +296,15 @@ def plot_ensembles(ensembles, x, ys, temperature=None, title=DEFAULT_TITLE):
                               color=line.get_color(), alpha=0.25, linewidth=0)
             if axes is panels[0]:
                 handles.append((Patch(color=line.get_color(), alpha=0.25, linewidth=0), line))
+        partial = [e for e in ensembles if e.partly_defined(y)]
+        if partial:
+            # where some samples leave y undefined, the mean is over the others: say how many
+            counts = axes.twinx()
+            for ensemble in partial:
+                counts.step(ensemble.x, ensemble.defined[y], where="mid", color="0.5",
+                            linewidth=0.8, linestyle=":")
+            counts.set_ylabel("samples defining it (dotted)", color="0.4")
+            counts.set_ylim(0, 1.05 * max(e.samples for e in ensembles))
         # no margin on x: a temperature axis must not reach beyond the data
         axes.set_xlim(min(e.x[0] for e in ensembles), max(e.x[-1] for e in ensembles))
         axes.set_xlabel(axis_label(x))
@@ -292,11 +326,14 @@ def write_csv(path, ensembles, x, ys):
     """Long format: one row per ensemble and grid point, the mean and error of every y."""
     with open(path, "w", newline="") as handle:
         out = csv.writer(handle)
+        counted = [y for y in ys if any(e.partly_defined(y) for e in ensembles)]
         out.writerow(["ensemble", "samples", "unfinished", x]
-                     + [f"{y}{part}" for y in ys for part in ("", "_stderr")])
+                     + [f"{y}{part}" for y in ys for part in ("", "_stderr")]
+                     + [f"{y}_samples" for y in counted])
         for ensemble in ensembles:
             for i, xv in enumerate(ensemble.x):
                 row = [ensemble.label, ensemble.samples, ensemble.unfinished, f"{xv:.10g}"]
                 for y in ys:
                     row += [f"{ensemble.mean[y][i]:.10g}", f"{ensemble.error[y][i]:.10g}"]
+                row += [str(int(ensemble.defined[y][i])) for y in counted]
                 out.writerow(row)

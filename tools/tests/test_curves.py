@@ -365,3 +365,33 @@ def test_samples_made_with_other_settings_are_refused(tmp_path, capsys):
     assert cli.main(command) == 0
     assert capsys.readouterr().err == (f"pyrocrack average: {folder}: seed-3, seed-4: no "
                                        "sample.json, settings not compared\n")
+
+
+def test_an_undefined_quantity_is_averaged_where_samples_define_it(tmp_path):
+    """issue 20, item 6: the spacing is undefined (NaN) before two cracks; it was 0 there and the
+    zeros were averaged in. The mean is over the samples that define it, which the CSV and the
+    figure count."""
+    folder = tmp_path / "spacing"
+    nan = float("nan")
+    for seed, values in ((1, [nan, 2.0, 1.0, 1.0]), (2, [nan, nan, 3.0, 1.4]),
+                         (3, [nan, nan, nan, 1.2])):
+        write_log(folder / f"seed-{seed}" / "log.lammps",
+                  [(10 * i, i, v, 0) for i, v in enumerate(values)],
+                  ["Step", "eps/eps_c", "spacing", "broken/bonds"])
+    out = tmp_path / "spacing.csv"
+    assert cli.main(["curves", str(folder), "--y", "spacing", "--y", "broken/bonds",
+                     "--csv", str(out)]) == 0
+    rows = read_csv(out)
+    assert [r["spacing_samples"] for r in rows] == ["0", "1", "2", "3"]
+    assert "broken/bonds_samples" not in rows[0]    # defined everywhere: no count column
+    assert np.isnan(float(rows[0]["spacing"]))
+    assert float(rows[1]["spacing"]) == 2.0 and float(rows[1]["spacing_stderr"]) == 0.0
+    assert float(rows[2]["spacing"]) == 2.0
+    assert float(rows[2]["spacing_stderr"]) == pytest.approx(1.0)    # std [1, 3] / sqrt 2
+    assert float(rows[3]["spacing"]) == pytest.approx(1.2)
+    result = curves.average_ensemble(curves.load_ensemble(folder), "spacing", "eps/eps_c",
+                                     ["spacing", "broken/bonds"])
+    figure = curves.plot_ensembles([result], "eps/eps_c", ["spacing", "broken/bonds"])
+    twins = [a for a in figure.axes if a.get_ylabel().startswith("samples defining it")]
+    assert len(twins) == 1
+    assert list(twins[0].lines[0].get_ydata()) == [0, 1, 2, 3]

@@ -72,7 +72,9 @@ def test_killed_sample_resumes_to_the_uninterrupted_record(lmp, tmp_path):
     assert reference["broken"][-1] > 0    # springs broke: the comparison is not trivial
     for column in reference:
         if column != "CPULeft":
-            assert record[column] == reference[column], column
+            # the same values, the undefined ones (nan: the spacing before two cracks) included
+            assert ([repr(v) for v in record[column]] == [repr(v) for v in reference[column]]
+                    ), column
     for name in DUMPS:
         assert [s for s, _, _ in dump.split(killed / name)] == list(range(0, 2001, 200))
         assert (killed / name).read_bytes() == (full / name).read_bytes(), name

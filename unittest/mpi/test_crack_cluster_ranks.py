@@ -57,7 +57,8 @@ def check(condition, message):
 
 
 def close(a, b, tol=1e-9):
-    return abs(a - b) <= tol * max(1.0, abs(a), abs(b))
+    """Equal within tol, or both undefined (NaN: the spacing without two cracks)."""
+    return (math.isnan(a) and math.isnan(b)) or abs(a - b) <= tol * max(1.0, abs(a), abs(b))
 
 
 def scene_open(rng):
