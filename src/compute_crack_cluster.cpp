@@ -161,7 +161,7 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), bond(nullptr), side_bit{}, outside(0u), outside_given(false),
     thickness_user(0.0), length_user(0.0), periodic_x(false), span_rule(SPAN_INSIDE),
     join_rhombus(false), segmentation_rule(SEG_RELIEF), bin_wanted(0.0), bins_unknown(false),
-    incline(MY_PI / 3.0), delamination_length(0.5), analysed_step(-1), nmax(0), maxbond(0), nstored(nullptr),
+    incline(MY_PI / 3.0), delamination_length(0.5), row_count(1), analysed_step(-1), nmax(0), maxbond(0), nstored(nullptr),
     stored_partner(nullptr), stored_type(nullptr), crack_of_atom(nullptr), maxlocal(0),
     local_rows(nullptr), nlocal_rows(0), local_rows_current(false), profile_rows(nullptr)
 {
@@ -343,28 +343,47 @@ void ComputeCrackCluster::choose_bins()
 }
 
 /* ----------------------------------------------------------------------
-   the ply's rows for the inclined cuts: bands of the lattice's row height about the rows, the
-   lowest at the ply's lowest atom now; one band when incline is 0 (the vertical cuts alone)
+   how many rows the ply has, for the inclined cuts: one atom per row in the left group (the
+   lattice of the porosity's A0), or the group's atoms over those of a boundary row if x is
+   periodic; one band when incline is 0 (the vertical cuts alone)
 ------------------------------------------------------------------------- */
 
-void ComputeCrackCluster::find_rows()
+void ComputeCrackCluster::count_rows()
+{
+  row_count = 1;
+  if (incline == 0.0) return;
+  if (!side_group[LEFT].empty()) {
+    row_count = (int) group->count(group->find(side_group[LEFT]));
+  } else {
+    const double per_row = 0.5 * (group->count(group->find(side_group[TOP])) +
+                                  group->count(group->find(side_group[BOTTOM])));
+    row_count = per_row > 0.0 ? (int) std::lround(group->count(igroup) / per_row) : 1;
+  }
+  row_count = std::max(1, row_count);
+}
+
+/* ----------------------------------------------------------------------
+   the rows as the ply is now, from the mean heights of its bottom and top rows
+------------------------------------------------------------------------- */
+
+void ComputeCrackCluster::place_rows()
 {
   rows = pyrocrack::load::Rows();
-  if (incline == 0.0) return;
-  double extent[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
-  for (int i = 0; i < atom->nlocal; ++i)
-    if (atom->mask[i] & groupbit) {
-      extent[0] = std::min(extent[0], atom->x[i][1]);
-      extent[1] = std::min(extent[1], -atom->x[i][1]);
+  if (row_count <= 1) return;
+  double sums[4] = {0.0, 0.0, 0.0, 0.0}, total[4];
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (atom->mask[i] & side_bit[BOTTOM]) {
+      sums[0] += atom->x[i][1];
+      sums[1] += 1.0;
     }
-  double total[2];
-  MPI_Allreduce(extent, total, 2, MPI_DOUBLE, MPI_MIN, world);
-  if (total[0] > -total[1]) return;    // no atoms in the ply
-  const double spacing = largest_spacing(bond, atom->nbondtypes);
-  if (!(spacing > 0.0)) return;
-  rows.y0 = total[0];
-  rows.height = 0.5 * std::sqrt(3.0) * spacing;
-  rows.count = (int) std::floor((-total[1] - total[0]) / rows.height + 0.5) + 1;
+    if (atom->mask[i] & side_bit[TOP]) {
+      sums[2] += atom->x[i][1];
+      sums[3] += 1.0;
+    }
+  }
+  MPI_Allreduce(sums, total, 4, MPI_DOUBLE, MPI_SUM, world);
+  if (total[1] > 0.0 && total[3] > 0.0)
+    rows = pyrocrack::load::Rows::between(total[0] / total[1], total[2] / total[3], row_count);
 }
 
 int ComputeCrackCluster::profile_index(int row, int bin, int what) const
@@ -461,7 +480,7 @@ void ComputeCrackCluster::init()
   check_side_groups();
   classify_bond_types();
   if (join_rhombus) require_rhombus_ghosts();
-  find_rows();
+  count_rows();
 
   // per atom: position, count, then (partner, type) of every stored bond
   comm_forward = 1 + 2 * atom->bond_per_atom;
@@ -713,6 +732,7 @@ void ComputeCrackCluster::analyse()
 
   double sums[NSUMS] = {0.0};
   double maxes[NMAXES] = {0.0, -NO_CRACK, -NO_CRACK};
+  place_rows();
   work.profile.reset((PROFILE_SUMS + ROW_SUMS * rows.count + INTERFACE_SUMS) * bins.count,
                      PROFILE_QUANTUM);
   work.force_scale = bond->force_scale();

@@ -91,7 +91,8 @@ class ComputeCrackCluster : public Compute {
   double incline;                    // the inclined cuts' largest angle from the vertical (rad)
   double delamination_length;        // a delamination's least length, in ply thicknesses
   pyrocrack::load::Bins bins;
-  pyrocrack::load::Rows rows;        // the ply's rows (one band when incline is 0), from init()
+  int row_count;                     // the ply's rows (1: one band when incline is 0), from init()
+  pyrocrack::load::Rows rows;        // where they are, at each analysis
 
   bigint analysed_step;
 
@@ -157,7 +158,8 @@ class ComputeCrackCluster : public Compute {
   void tally_crack(const pyrocrack::crack::Piece &piece, double *sums, double *maxes) const;
   void tally_side_atoms(double *sums) const;
   void choose_bins();
-  void find_rows();
+  void count_rows();
+  void place_rows();
   int profile_index(int row, int bin, int what) const;
   int interface_index(int bin, int what) const;
   void deposit_interface(int ply_atom, int what);

@@ -309,11 +309,22 @@ inline std::vector<Opening> relief_cracks(const std::vector<double> &e,
   return cracks;
 }
 
-// The ply's rows: bands one row height high about the lattice's rows, the lowest at y0 (the
-// lowest atom of the ply), so that a horizontal spring's row is its midpoint's nearest row.
+// The ply's rows: bands one row height high about the lattice's rows, the lowest at y0, so that
+// a horizontal spring's row is its midpoint's nearest row.
 struct Rows {
   double y0 = 0.0, height = 1.0;
   int count = 1;
+  // `count` rows from the bottom row's mean height to the top row's, as the ply is now: its
+  // height shrinks with the matrix (by 3 % at eps^m = 0.25), and bands of the undeformed row
+  // height would put two rows into one band near the top
+  static Rows between(double bottom, double top, int count)
+  {
+    Rows rows;
+    rows.count = count;
+    rows.y0 = bottom;
+    if (count > 1 && top > bottom) rows.height = (top - bottom) / (count - 1);
+    return rows;
+  }
   int of(double y) const
   {
     const int row = (int) std::floor((y - y0) / height + 0.5);

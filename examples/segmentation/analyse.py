@@ -32,7 +32,7 @@ import numpy as np
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(TOP / "tools"))
-from pyrocrack import cuts, dump, mmd, ply_load, sample  # noqa: E402
+from pyrocrack import cuts, dump, lattice, mmd, ply_load, sample  # noqa: E402
 from pyrocrack.quasistatic import parse_bond_coeffs  # noqa: E402
 from pyrocrack.snapshot import columns  # noqa: E402
 
@@ -76,10 +76,15 @@ class DumpProfile:
         carried, undamaged = ply_load.profile(positions, pairs, types, laws, eps, [1], [2], edges)
         load = np.divide(carried, undamaged, out=np.ones_like(carried), where=undamaged > 0)
         ply = np.unique(pairs[np.isin(types, [1, 2])])
-        y = positions[ply, 1]
-        height = ROW * max(law.r0 for law in laws.values() if hasattr(law, "rcore"))
-        self.rows = (float(y.min()), height,
-                     int(math.floor((y.max() - y.min()) / height + 0.5)) + 1)
+        spacing = max(law.r0 for law in laws.values() if hasattr(law, "rcore"))
+        is_ply = np.zeros(len(positions), dtype=bool)
+        is_ply[ply] = True
+        boundary, _, _ = lattice.boundary_rows(positions, pairs, types, is_ply, spacing)
+        y = positions[boundary, 1]
+        top, bottom = y > np.median(positions[ply, 1]), y <= np.median(positions[ply, 1])
+        # the compute's rows (pyrocrack_ply_load.h, Rows::between): rows as the ply is now
+        self.rows = ply_load.rows_between(y[bottom].mean(), y[top].mean(),
+                                          round(len(ply) / (0.5 * len(y))))
         self.strain, self.shrinkage, cover = ply_load.row_sums(
             positions, pairs, types, laws, eps, [1], [2], lo, self.width, count, self.rows)
         present = np.flatnonzero(cover.sum(axis=1) > 0)

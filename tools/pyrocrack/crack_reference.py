@@ -191,7 +191,7 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     else:
         array, relief_x, relieved, geometry = ply_profile(
             atoms, bonds, ply, matrix, matrix_broken, laws, eps, bin, relaxed, share, cut,
-            periodic, box, incline)
+            periodic, box, incline, sides)
         delaminated = {side: interface_delaminations(atoms, bonds, sides, side, interface,
                                                      interface_broken, geometry, delamination * t)
                        for side in ("top", "bottom")}
@@ -244,7 +244,7 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
 
 
 def ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws, eps, width, relaxed, share, cut,
-                periodic, box, incline=60.0):
+                periodic, box, incline=60.0, sides=None):
     """Rows (x, load fraction, load, strain over free shrinkage, crack number, incline, undamaged
     load) of the compute's bins, the positions of the cracks by relief, how many bins are
     relieved, and the geometry of the bins, rows and cracks (for the delaminations)."""
@@ -267,9 +267,15 @@ def ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws, eps, width, rela
                                           matrix_broken, edges, period)
     rows = (0.0, 1.0, 1)
     if incline > 0:
-        y = np.array([atoms[i][2] for i in ply])
-        height = 0.5 * math.sqrt(3.0) * spacing
-        rows = (float(y.min()), height, int(math.floor((y.max() - y.min()) / height + 0.5)) + 1)
+        # the compute's rows: one atom per row in the left column (or the ply's atoms over a
+        # boundary row's if periodic), from the bottom row's mean height to the top row's
+        if "left" in sides:
+            nrows = len(sides["left"])
+        else:
+            nrows = round(len(ply) / (0.5 * (len(sides["top"]) + len(sides["bottom"]))))
+        mean = {s: np.mean([atoms[i][2] for i in sides[s]]) for s in ("top", "bottom")}
+        if nrows > 1:
+            rows = ply_load.rows_between(mean["bottom"], mean["top"], nrows)
     row_strain, row_shrinkage, row_cover = ply_load.row_sums(
         positions, pairs, types, laws, eps, matrix, matrix_broken, lo, width, count, rows, period)
     covered = row_cover.sum(axis=0)

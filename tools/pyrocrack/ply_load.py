@@ -92,6 +92,13 @@ def binned(lo_edge, width, count, lo, hi, value, index=None, nindex=1, period=No
     return out.reshape(nindex, count)
 
 
+def rows_between(bottom, top, count):
+    """(y0, height, count) of `count` rows from the bottom row's mean height to the top row's,
+    as the ply is now (pyrocrack_ply_load.h, Rows::between)."""
+    return (float(bottom), (top - bottom) / (count - 1) if count > 1 and top > bottom else 1.0,
+            int(count))
+
+
 def row_of(y, y0, height, count):
     """The row of height `height` about the lattice rows from y0 (the ply's lowest atom)."""
     return np.clip(np.floor((np.asarray(y) - y0) / height + 0.5).astype(int), 0, count - 1)

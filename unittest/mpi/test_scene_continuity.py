@@ -41,6 +41,8 @@ def rows_from(table, first_step):
 def same_to_roundoff(a, b, tolerance=1e-9):
     for column in a:
         for x, y in zip(a[column], b[column]):
+            if math.isnan(x) and math.isnan(y):    # undefined in both (the spacing before two cracks)
+                continue
             if column in COUNTS and x != y:
                 return f"{column}: {x} != {y}"
             if not math.isclose(x, y, rel_tol=tolerance, abs_tol=1e-12):
