@@ -6,13 +6,12 @@ springs and whose edges join two of them that are sides of one triangle. Reads L
 and the compute's dump local / dump custom output so that tests compare every output.
 """
 import math
-import pathlib
 
 import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from . import dump, ply_load
+from . import datafile, dump, ply_load
 
 # names of the global vector entries, in the compute's order
 VECTOR = ["nbonds", "nbroken", "fraction", "ncracks", "nopen", "nseg", "seg_density", "largest",
@@ -27,23 +26,12 @@ SIDES = ("top", "bottom", "left", "right")
 
 
 def read_data(path):
-    """Atoms {id: (type, x, y)}, bonds [(type, a, b)] and the x box bounds of a data file."""
-    atoms, bonds, section, xbounds = {}, [], None, None
-    for raw in pathlib.Path(path).read_text().splitlines():
-        line = raw.split("#")[0].strip()
-        if not line:
-            continue
-        words = line.split()
-        if len(words) >= 4 and words[2:4] == ["xlo", "xhi"]:
-            xbounds = (float(words[0]), float(words[1]))
-        if words[0] in ("Atoms", "Bonds", "Masses", "Velocities"):
-            section = words[0]
-            continue
-        if section == "Atoms":
-            atoms[int(words[0])] = (int(words[2]), float(words[3]), float(words[4]))
-        elif section == "Bonds":
-            bonds.append((int(words[1]), int(words[2]), int(words[3])))
-    return atoms, bonds, xbounds
+    """Atoms {id: (type, x, y)}, bonds [(type, a, b)] and the x box bounds of a data file (atom
+    style bond)."""
+    data = datafile.DataFile(path)
+    atoms = {int(w[0]): (int(w[2]), float(w[3]), float(w[4])) for _, w in data.section("Atoms")}
+    bonds = [(int(w[1]), int(w[2]), int(w[3])) for _, w in data.sections.get("Bonds", [])]
+    return atoms, bonds, data.bounds("x")
 
 
 def read_dump_local(path):

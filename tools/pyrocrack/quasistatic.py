@@ -22,7 +22,7 @@ import numpy as np
 from scipy.sparse import coo_matrix, identity
 from scipy.sparse.linalg import splu
 
-from . import InputError, crack_reference, dump, logfile, read_lines, sample
+from . import InputError, crack_reference, datafile, dump, logfile, read_lines, sample
 from .lattice import (BOTTOM_BAR, FLAGSHIP, FLAGSHIP_ATOMS, INTERFACE, INTERFACE_BROKEN, LEFT_BAR,
                       MATRIX, MATRIX_BROKEN, PLY, RIGHT_BAR, TOP_BAR, columns)
 
@@ -93,21 +93,8 @@ class Scene:
 
 def parse_bond_coeffs(path):
     """{type: Spring or Contact} from the Bond Coeffs section of a data file (write_data)."""
-    lines = read_lines(path)
-    start = next((i for i, line in enumerate(lines) if line.split("#")[0].strip() == "Bond Coeffs"),
-                 None)
-    if start is None:
-        raise InputError(f"{path}: no Bond Coeffs section (a data file of write_data?)")
-    laws = {}
-    for number, line in enumerate(lines[start + 1:], start + 2):
-        words = line.split("#")[0].split()
-        if not words:
-            if laws:
-                break
-            continue
-        if not words[0].isdigit():
-            break
-        laws[int(words[0])] = parse_law(path, number, words)
+    laws = {int(words[0]): parse_law(path, number, words)
+            for number, words in datafile.DataFile(path).section("Bond Coeffs")}
     if not laws:
         raise InputError(f"{path}: the Bond Coeffs section is empty")
     return laws

@@ -3,6 +3,7 @@ import math
 
 import pytest
 
+from pyrocrack import InputError
 from pyrocrack import crack_reference as ref
 
 MATRIX, BROKEN, IFACE, IFACE_BROKEN = 1, 2, 3, 4
@@ -124,3 +125,26 @@ def test_delamination_counts_and_length():
     # (the delaminations beside cracks: unittest/mpi/test_segmentation_patterns.py)
     assert v["delam_top_length"] == 0.0 and v["ndelam"] == 0 and v["delaminated"] == 0.0
     assert v["ncracks"] == 0
+
+
+def test_one_data_file_reader_for_atoms_bonds_and_coefficients(tmp_path):
+    """issue 20, item 12: crack_reference.read_data and quasistatic.parse_bond_coeffs read a
+    data file through one reader (pyrocrack.datafile), section keywords with comments included."""
+    from pyrocrack import datafile, quasistatic
+    path = tmp_path / "two.data"
+    path.write_text("\n".join([
+        "LAMMPS data file via write_data", "", "2 atoms", "1 bonds", "1 atom types",
+        "2 bond types", "", "-1.5 2.5 xlo xhi", "-1 1 ylo yhi", "-0.5 0.5 zlo zhi", "",
+        "Masses", "", "1 1", "", "Bond Coeffs # spring/weibull", "",
+        "1 spring 100 0.2 4 1 0.8134 broken 2", "2 contact 100 0.8134", "",
+        "Atoms # bond", "", "1 1 1 0 0 0 0 0 0", "2 1 1 1.1 0 0 0 0 0", "", "Bonds", "",
+        "1 1 1 2", ""]))
+    atoms, bonds, bounds = ref.read_data(path)
+    assert atoms == {1: (1, 0.0, 0.0), 2: (1, 1.1, 0.0)} and bonds == [(1, 1, 2)]
+    assert bounds == (-1.5, 2.5)
+    laws = quasistatic.parse_bond_coeffs(path)
+    assert sorted(laws) == [1, 2] and laws[1].broken == 2
+    data = datafile.DataFile(path)
+    assert [n for n, _ in data.section("Bond Coeffs")] == [18, 19]    # line numbers for errors
+    with pytest.raises(InputError, match="no Angles section"):
+        data.section("Angles")

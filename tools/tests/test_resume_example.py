@@ -123,3 +123,36 @@ def test_version_names_lammps_its_library_and_the_plugin_files(lmp, build):
         return
     assert version["plugins"]["pyrocrackplugin.so"] == ensemble.sha256(plugin)
     assert "pyrocrackstyles.so" in version["plugins"]
+
+
+def deck(lmp, folder, variables, log):
+    command = [lmp, "-in", str(DECK), "-log", log, "-nocite"]
+    for name, value in variables.items():
+        command += ["-var", name, str(value)]
+    return subprocess.run(command, cwd=folder, capture_output=True, text=True)
+
+
+def test_a_resume_by_hand_errs_on_a_mistyped_file_and_appends_to_the_dumps(lmp, tmp_path):
+    """issue 20, item 9: a mistyped -var resume file rebuilt the scene and overwrote the dumps
+    with exit code 0; a correct one overwrote dump.pyrolysis.atoms, which then started at the
+    resumed step."""
+    small = {**SMALL, "steps": 400, "out": 100}
+    assert deck(lmp, tmp_path, small, "log.lammps").returncode == 0
+    first = {name: (tmp_path / name).read_bytes() for name in DUMPS}
+    typo = deck(lmp, tmp_path, {**small, "resume": "pyrolysis.200.restrat"}, "log.typo.lammps")
+    assert typo.returncode != 0
+    assert re.search(r"ERROR: .*pyrolysis\.200\.restrat", typo.stdout), typo.stdout[-2000:]
+    assert {name: (tmp_path / name).read_bytes() for name in DUMPS} == first
+    resumed = deck(lmp, tmp_path, {**small, "resume": "pyrolysis.200.restart"},
+                   "log.resumed.200.lammps")
+    assert resumed.returncode == 0, resumed.stdout[-2000:]
+    for name in DUMPS:
+        steps = [step for step, _, _ in dump.split(tmp_path / name)]
+        # the first run's record, then the resume's from its restart step on
+        assert steps == [0, 40, 80, 120, 160, 200, 240, 280, 320, 360, 400,
+                         200, 240, 280, 320, 360, 400], (name, steps)
+        # the last snapshot of each step is the resumed run's, the same as the first run's
+        assert dump.snapshot_at(tmp_path / name, 400)[2].tolist() == \
+            dump.parse(tmp_path / name, dump.split(tmp_path / name)[10])[2].tolist()
+    record = sample.read_record(tmp_path)
+    assert record["Step"] == list(range(0, 401, 100))
