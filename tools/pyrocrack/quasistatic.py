@@ -51,6 +51,12 @@ MAX_NEWTON = 60
 MAX_SEARCH = 200
 
 
+def rest_length(r0, rcore, eps):
+    """The paper's rest-length law l0 = 2 r_f + (s - 2 r_f)(1 - eps^m) (Eq. Kantenlange2; rcore =
+    2 r_f), for numbers and arrays alike."""
+    return rcore + (r0 - rcore) * (1.0 - eps)
+
+
 @dataclass(frozen=True)
 class Spring:
     """bond_coeff T spring k F0 m r0 rcore broken Tb (docs/bond_spring_weibull.rst)."""
@@ -62,7 +68,7 @@ class Spring:
     broken: int
 
     def rest_length(self, eps):
-        return self.rcore + (self.r0 - self.rcore) * (1.0 - eps)
+        return rest_length(self.r0, self.rcore, eps)
 
 
 @dataclass(frozen=True)
@@ -358,7 +364,7 @@ class Lattice:
         vector = self.base + u[self.b] - u[self.a]
         length = np.hypot(vector[:, 0], vector[:, 1])
         normal = vector / length[:, None]
-        rest = self.rcore + (self.r0 - self.rcore) * (1.0 - eps)
+        rest = rest_length(self.r0, self.rcore, eps)
         active = ~intact & (length < self.d)
         tension = np.where(intact, self.k * (length - rest),
                            np.where(active, self.kc * (length - self.d), 0.0))

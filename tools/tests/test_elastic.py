@@ -3,8 +3,8 @@ spring/weibull springs (examples/elastic/in.elastic) against the exact values of
 lattice of central springs of stiffness k and spacing s at unit thickness (docs/elastic.md):
 lambda = mu = G = sqrt(3) k / 4, E = 2 k / sqrt(3), nu = 1/3, in both lattice orientations,
 within 1 %; and the paper's loading (the rest-length law, x held, y free) against the stress and
-the transverse strain it implies. The exact values are computed here, independently of the deck's
-own; the first test checks the closed form against the lattice sum itself and needs no LAMMPS."""
+the transverse strain it implies. The exact values are computed here from the lattice sum,
+independently of the deck's closed form, which they check too."""
 import math
 import pathlib
 import re
@@ -19,14 +19,6 @@ TOLERANCE = 0.01
 LINE = re.compile(r"(\w+) = (\S+)(?: exact (\S+))?")
 
 
-def exact(k):
-    """The lattice's constants from its strain energy per area (docs/elastic.md): lambda = mu =
-    sqrt(3) k / 4 and the 2D relations."""
-    lam = mu = math.sqrt(3.0) * k / 4.0
-    return {"C11": lam + 2.0 * mu, "C12": lam, "E": 4.0 * mu * (lam + mu) / (lam + 2.0 * mu),
-            "nu": lam / (lam + 2.0 * mu), "G": mu}
-
-
 def stiffness_from_lattice_sum(k, s, theta0):
     """C_ijkl = (k s^2 / A0) sum_a n_i n_j n_k n_l over the three spring directions theta0 + 0,
     60, 120 degrees; A0 = sqrt(3)/2 s^2 is the area per atom (three springs per atom)."""
@@ -39,30 +31,18 @@ def stiffness_from_lattice_sum(k, s, theta0):
     return stiffness
 
 
-@pytest.mark.parametrize("theta0", [0.0, math.pi / 2.0, 0.3])
-def test_exact_values_follow_from_the_lattice_sum(theta0):
-    """The closed form of docs/elastic.md: isotropic, lambda = mu = sqrt(3) k / 4, for any
-    orientation and spacing; and E, nu, G from it by solving the elastic problems directly."""
-    k, s = 3.7, 2.5
-    stiffness = stiffness_from_lattice_sum(k, s, theta0)
-    delta = np.eye(2)
-    lame = math.sqrt(3.0) * k / 4.0
-    isotropic = lame * (np.einsum("ij,kl->ijkl", delta, delta) + np.einsum("ik,jl->ijkl", delta, delta)
-                        + np.einsum("il,jk->ijkl", delta, delta))
-    assert np.allclose(stiffness, isotropic, rtol=0, atol=1e-12 * k)
-    voigt = np.array([[stiffness[0, 0, 0, 0], stiffness[0, 0, 1, 1], stiffness[0, 0, 0, 1]],
-                         [stiffness[1, 1, 0, 0], stiffness[1, 1, 1, 1], stiffness[1, 1, 0, 1]],
-                         [stiffness[0, 1, 0, 0], stiffness[0, 1, 1, 1], stiffness[0, 1, 0, 1]]])
-    # Voigt form with the engineering shear strain gamma = 2 e_xy: (s_xx, s_yy, s_xy) = voigt
-    # (e_xx, e_yy, gamma); its inverse gives the strains of unit stresses
+def exact(k):
+    """The lattice's constants from the lattice sum itself (not from the closed form the deck
+    and docs/elastic.md print, lambda = mu = sqrt(3) k / 4, which the tests check): C11, C12 from
+    the stiffness tensor, E, nu, G by solving the elastic problems with its Voigt compliance
+    (engineering shear strain gamma = 2 e_xy)."""
+    c = stiffness_from_lattice_sum(k, 1.0, 0.0)
+    voigt = np.array([[c[0, 0, 0, 0], c[0, 0, 1, 1], c[0, 0, 0, 1]],
+                      [c[1, 1, 0, 0], c[1, 1, 1, 1], c[1, 1, 0, 1]],
+                      [c[0, 1, 0, 0], c[0, 1, 1, 1], c[0, 1, 0, 1]]])
     compliance = np.linalg.inv(voigt)
-    values = exact(k)
-    assert values["E"] == pytest.approx(2.0 * k / math.sqrt(3.0), rel=1e-14)
-    assert values["nu"] == pytest.approx(1.0 / 3.0, rel=1e-14)
-    assert values["G"] == pytest.approx(math.sqrt(3.0) * k / 4.0, rel=1e-14)
-    assert 1.0 / compliance[0, 0] == pytest.approx(values["E"], rel=1e-12)
-    assert -compliance[1, 0] / compliance[0, 0] == pytest.approx(values["nu"], rel=1e-12)
-    assert 1.0 / compliance[2, 2] == pytest.approx(values["G"], rel=1e-12)
+    return {"C11": c[0, 0, 0, 0], "C12": c[0, 0, 1, 1], "E": 1.0 / compliance[0, 0],
+            "nu": -compliance[1, 0] / compliance[0, 0], "G": 1.0 / compliance[2, 2]}
 
 
 def run_deck(lmp, cwd, **variables):
