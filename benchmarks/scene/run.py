@@ -51,18 +51,25 @@ def edit(text, pattern, replacement, count=1):
 
 
 def drop(text, pattern):
-    return edit(text, pattern, "", count=1)
+    """Remove a command, with its continuation lines (a line ending in &)."""
+    new, n = re.subn(rf"^{pattern}(?:.*&\n)*.*$", "", text, flags=re.M)
+    if n < 1:
+        raise RuntimeError(f"deck edit: no line starts with {pattern!r}")
+    return new
 
 
 def quiet(text):
     """The scene's physics without its outputs."""
     for pattern in (r"compute cracks ", r"compute strict ", r"dump ", r"dump_modify ",
                     r"restart ", r"write_restart ", r"write_data ", r"compute bonds ",
-                    r"compute springs "):
+                    r"compute springs ", r"fix profile "):
         text = drop(text, pattern)
     text, n = re.subn(r'^if "!\$\{resuming\}" then &\n(  ".*" &\n)*  ".*"\n', "", text, flags=re.M)
     if n != 1:
         raise RuntimeError("deck edit: no springs dump block (if \"!${resuming}\" then ...)")
+    text, n = re.subn(r'^if "\$\{resuming\}" then "dump_modify .*&\n  ".*"\n', "", text, flags=re.M)
+    if n != 1:
+        raise RuntimeError("deck edit: no dump append block (if \"${resuming}\" then \"dump_modify ...)")
     text = edit(text, r"thermo_style ", "thermo_style custom step pe")
     text = edit(text, r"thermo_modify norm no colname", "thermo_modify norm no")
     return re.sub(r"^\s+colname .*$", "", text, flags=re.M)
