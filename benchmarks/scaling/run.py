@@ -32,7 +32,7 @@ import tempfile
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(TOP / "tools"))
-from pyrocrack import logfile  # noqa: E402
+from pyrocrack.io import logfile  # noqa: E402
 
 def _scene_benchmark():
     """The scene benchmark's deck edits (benchmarks/scene/run.py), loaded by path: both scripts

@@ -32,7 +32,8 @@ import numpy as np
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(TOP / "tools"))
-from pyrocrack import logfile, quasistatic  # noqa: E402
+from pyrocrack.analysis import quasistatic  # noqa: E402
+from pyrocrack.io import logfile  # noqa: E402
 
 DECK = TOP / "examples" / "pyrolysis" / "in.pyrolysis"
 RESULTS = pathlib.Path(__file__).resolve().parent / "results.json"

@@ -29,7 +29,7 @@ import numpy as np
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(TOP / "tools"))
-from pyrocrack import logfile  # noqa: E402
+from pyrocrack.io import logfile  # noqa: E402
 
 DECK = TOP / "examples" / "pyrolysis" / "in.pyrolysis"
 # Gear's corrector coefficients c_0 .. c_N (Allen & Tildesley 1987, Table E.2)

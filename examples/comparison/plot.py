@@ -29,7 +29,8 @@ import numpy as np
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(TOP / "tools"))
-from pyrocrack import curves, cuts, mmd  # noqa: E402
+from pyrocrack.analysis import curves, cuts  # noqa: E402
+from pyrocrack.theory import mmd  # noqa: E402
 
 EXPERIMENT = 0.68
 SPACING_MM = 8.6e-3

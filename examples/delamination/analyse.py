@@ -31,7 +31,7 @@ import numpy as np
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(TOP / "tools"))
-from pyrocrack import sample  # noqa: E402
+from pyrocrack.runs import sample  # noqa: E402
 
 SATURATION_LOAD = 0.1
 HIGH_DENSITY = 0.8

@@ -24,7 +24,7 @@ import numpy as np
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(TOP / "tools"))
-from pyrocrack import sample  # noqa: E402
+from pyrocrack.runs import sample  # noqa: E402
 
 NAME = re.compile(r"(?P<route>long|strong)-m(?P<m>\d+)-ny(?P<ny>\d+)$")
 QUANTITIES = ("porosity", "closed", "open", "Nseg_t/l")

@@ -32,9 +32,13 @@ import numpy as np
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(TOP / "tools"))
-from pyrocrack import cuts, dump, lattice, mmd, ply_load, sample  # noqa: E402
-from pyrocrack.quasistatic import parse_bond_coeffs  # noqa: E402
-from pyrocrack.snapshot import columns  # noqa: E402
+from pyrocrack.analysis import cuts, ply_load  # noqa: E402
+from pyrocrack.analysis.ply import boundary_rows  # noqa: E402
+from pyrocrack.analysis.quasistatic import parse_bond_coeffs  # noqa: E402
+from pyrocrack.io import dump  # noqa: E402
+from pyrocrack.io.dump import columns  # noqa: E402
+from pyrocrack.runs import sample  # noqa: E402
+from pyrocrack.theory import mmd  # noqa: E402
 
 MS = (2, 4, 10)
 NYS = (10, 20, 30, 40, 60)
@@ -56,8 +60,8 @@ def compute_count(rows):
 
 class DumpProfile:
     """The ply's rows' strain and its load per bin at one dump step, from the dumps (the Python
-    reference, tools/pyrocrack/ply_load.py), to count the cracks by relief with any thresholds,
-    inclination and bin width."""
+    reference, tools/pyrocrack/analysis/ply_load.py), to count the cracks by relief with any
+    thresholds, inclination and bin width."""
 
     def __init__(self, seed, step, eps, laws, width=1.0):
         atoms = dump.snapshot_at(seed / "dump.pyrolysis.atoms", step)
@@ -79,7 +83,7 @@ class DumpProfile:
         spacing = max(law.r0 for law in laws.values() if hasattr(law, "rcore"))
         is_ply = np.zeros(len(positions), dtype=bool)
         is_ply[ply] = True
-        boundary, _, _ = lattice.boundary_rows(positions, pairs, types, is_ply, spacing)
+        boundary, _, _ = boundary_rows(positions, pairs, types, is_ply, spacing)
         y = positions[boundary, 1]
         top, bottom = y > np.median(positions[ply, 1]), y <= np.median(positions[ply, 1])
         # the compute's rows (pyrocrack_ply_load.h, Rows::between): rows as the ply is now

@@ -1,5 +1,5 @@
 """The lattice's thickness-averaged sigma_xx between the cracks of examples/stress/in.stress runs
-against Hashin's prediction (tools/pyrocrack/hashin.py), one panel per profile; prints the
+against Hashin's prediction (tools/pyrocrack/theory/hashin.py), one panel per profile; prints the
 numbers docs/stress.md quotes."""
 import argparse
 
@@ -8,7 +8,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 
-from pyrocrack import hashin
+from pyrocrack.theory import hashin
 
 
 def main():

@@ -6,8 +6,12 @@ import sys
 
 import numpy as np
 
-from . import (InputError, curves, cuts, ensemble, lattice, logfile, mmd, quasistatic, sample,
-               snapshot)
+from . import InputError
+from .analysis import curves, cuts, quasistatic
+from .io import lattice, logfile
+from .plot import curve_figures, mmd_figures, snapshot
+from .runs import ensemble, sample
+from .theory import mmd
 
 
 def cmd_thermo(args):
@@ -61,7 +65,7 @@ def cmd_average(args):
     name = pathlib.Path(args.out).resolve().name
     result = curves.average_ensemble(tables, name, args.x, args.y)
     if args.png:    # first: a reader of the table that stops early (| head) must not lose it
-        figure = curves.plot_ensembles([result], args.x, args.y)
+        figure = curve_figures.plot_ensembles([result], args.x, args.y)
         figure.savefig(args.png, dpi=150)
     if tables.unfinished:    # the table itself says so: its first line
         print("# with unfinished samples: " + ", ".join(f"{n} ({why})"
@@ -94,7 +98,7 @@ def cmd_curves(args):
         curves.write_csv(args.csv, ensembles, args.x, args.y)
         print(f"wrote {args.csv}")
     if args.png:
-        figure = curves.plot_ensembles(ensembles, args.x, args.y, temperature, args.title)
+        figure = curve_figures.plot_ensembles(ensembles, args.x, args.y, temperature, args.title)
         figure.savefig(args.png, dpi=200)
         print(f"wrote {args.png}")
     return 0
@@ -149,6 +153,49 @@ def cmd_quasistatic(args):
                             args.log, args.eps_max, args.steps, args.rows, args.dumps, args.cracks,
                             atom_types=lattice.atom_types(args.atom_types),
                             bond_types=lattice.bond_types(args.matrix, args.interface))
+    return 0
+
+
+def cmd_mmd(args):
+    params = mmd.load_parameters(args.params)
+    eps_c = mmd.critical_strain(params, args.eps_c)
+    if args.steps < 10:
+        raise InputError(f"--steps must be 10 or more, not {args.steps}")
+    if args.g_mc is not None and not args.g_mc > 0:
+        raise InputError(f"--g-mc must be positive, not {args.g_mc}")
+    x = args.x or ("temperature" if args.curve else "strain")
+    if x == "temperature" and not args.curve:
+        raise InputError("temperatures need --curve CSV (T in K, misfit strain): the paper shows "
+                         "its thermal strain only as a figure, so the table is yours to give")
+    if args.curve:
+        temperature, misfit = mmd.curve_history(
+            *mmd.read_strain_curve(args.curve, args.strain_percent), args.steps)
+        where = f"along {pathlib.Path(args.curve).name}"
+    else:
+        if not args.eps_max > 0:
+            raise InputError(f"--eps-max must be positive, not {args.eps_max}")
+        temperature, misfit = mmd.strain_history(eps_c, args.eps_max, args.steps,
+                                                 args.temperature)
+        mmd.plies_at(params, args.temperature)      # the temperature's check, before the work
+        where = f"properties at T = {args.temperature:g} K"
+    laminates = [mmd.damage_curve(params, t, outer, temperature, misfit, args.g_mc)
+                 for outer in mmd.outer_choices(args.lam, args.outer_thickness)
+                 for t in args.thickness or mmd.DEFAULT_THICKNESSES_MM]
+    title = (f"MMD analysis (Hashin's stresses, Nairn's energy release rates), {where}\n"
+             rf"$G_{{mc}} = G_{{dc}}$ = {args.g_mc or params['G_mc_J_per_m2']:g} J/m², "
+             rf"$\varepsilon_c$ = {100 * eps_c:g} % (the paper's 1.0176 read as percent)")
+    for line in mmd.summary_lines(laminates, eps_c, with_temperature=bool(args.curve)):
+        print(line)
+    if args.csv:
+        mmd.write_csv(args.csv, laminates, eps_c)
+        print(f"wrote {args.csv}")
+    if args.png:
+        mmd_figures.plot_crack_density(laminates, x, eps_c, title).savefig(args.png, dpi=150)
+        print(f"wrote {args.png}")
+    if args.saturation_png:
+        mmd_figures.plot_saturation(laminates, x, eps_c, title).savefig(args.saturation_png,
+                                                                        dpi=150)
+        print(f"wrote {args.saturation_png}")
     return 0
 
 
@@ -297,11 +344,46 @@ def build_parser():
     plot.add_argument("--csv", help="write the means and standard errors to this CSV file")
     plot.add_argument("--temperature", help="CSV of matrix strain eps and temperature in K: a "
                       "top axis of temperature (needs --x eps)")
-    plot.add_argument("--title", default=curves.DEFAULT_TITLE, help="figure title ('' for "
+    plot.add_argument("--title", default=curve_figures.DEFAULT_TITLE, help="figure title ('' for "
                       "none; default: what line and band are)")
     plot.set_defaults(func=cmd_curves)
 
-    mmd.register(sub)
+    model = sub.add_parser("mmd", help="the paper's analytic MMD model: segmentation crack "
+                           "density and delamination of the 90° ply (Hashin, Nairn) against "
+                           "strain or temperature (docs/mmd.md)")
+    # several values: --thickness 0.1 0.2, or the option repeated (argparse extend; a default
+    # list would be extended too, so the defaults are filled in after parsing)
+    model.add_argument("--thickness", type=float, nargs="+", action="extend", metavar="MM",
+                       help="90° ply thicknesses t = 2 t1 in mm (default the paper's 0.1 0.2 "
+                       "0.3 0.4 0.5)")
+    model.add_argument("--lambda", dest="lam", type=float, nargs="+", action="extend",
+                       metavar="L", help="outer-ply ratio t2/t1 (0° ply thickness over the 90° "
+                       "ply's half thickness), one curve family each (default 1 when no "
+                       "--outer-thickness)")
+    model.add_argument("--outer-thickness", type=float, nargs="+", action="extend",
+                       metavar="MM", help="fixed 0° ply thickness t2 in mm, one curve family "
+                       "each")
+    model.add_argument("--curve", help="CSV of temperature (K) and misfit strain (the 90° ply's "
+                       "shrinkage relative to the 0° plies, a fraction), rows in heating order")
+    model.add_argument("--strain-percent", action="store_true",
+                       help="the --curve strain column is in percent")
+    model.add_argument("--x", choices=("strain", "temperature"), help="abscissa of the figures "
+                       "(default temperature with --curve, else strain eps/eps_c)")
+    model.add_argument("--temperature", type=float, default=mmd.DEFAULT_TEMPERATURE_K,
+                       help="without --curve: temperature (K) of the properties (default 773)")
+    model.add_argument("--eps-max", type=float, default=6.2, help="without --curve: largest "
+                       "misfit in eps/eps_c (default 6.2, the flagship simulation's range)")
+    model.add_argument("--steps", type=int, default=2000, help="load steps (default 2000)")
+    model.add_argument("--params", help="laminate parameter file (default: the paper's, "
+                       "pyrocrack/data/pyrolysis_laminate.json)")
+    model.add_argument("--eps-c", type=float, help="eps_c in percent (default the file's: "
+                       "1.0176, printed without a unit, read as percent)")
+    model.add_argument("--g-mc", type=float, help="G_mc = G_dc in J/m^2 (default the file's "
+                       "55.7)")
+    model.add_argument("--csv", help="write every laminate's curve (long format) to this CSV")
+    model.add_argument("--png", help="crack density figure")
+    model.add_argument("--saturation-png", help="saturation and onsets against ply thickness")
+    model.set_defaults(func=cmd_mmd)
     return parser
 
 

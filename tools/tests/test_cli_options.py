@@ -40,18 +40,20 @@ def test_only_the_command_line_chooses_the_backend(tmp_path, monkeypatch):
     import matplotlib
     import numpy as np
 
-    from pyrocrack import curves, mmd, snapshot
+    from pyrocrack.analysis import curves
+    from pyrocrack.plot import curve_figures, mmd_figures, snapshot
+    from pyrocrack.theory import mmd
     chosen = []
     monkeypatch.setattr(matplotlib, "use", lambda *args, **kwargs: chosen.append(args))
     ensemble = curves.EnsembleCurves("m", 2, np.arange(3.0), {"y": np.arange(3.0)},
                                      {"y": np.zeros(3)})
-    curves.plot_ensembles([ensemble], "x", ["y"])
+    curve_figures.plot_ensembles([ensemble], "x", ["y"])
     eps_c = mmd.critical_strain(mmd.load_parameters(), None)
     temperature, misfit = mmd.strain_history(eps_c, 3.0, 20, mmd.DEFAULT_TEMPERATURE_K)
     curve = mmd.damage_curve(mmd.load_parameters(), 0.2, mmd.OuterPlies(lam=1.0), temperature,
                              misfit, None)
-    mmd.plot_crack_density([curve], "strain", eps_c, "t")
-    mmd.plot_saturation([curve], "strain", eps_c, "t")
+    mmd_figures.plot_crack_density([curve], "strain", eps_c, "t")
+    mmd_figures.plot_saturation([curve], "strain", eps_c, "t")
     atoms = tmp_path / "dump.atoms"
     atoms.write_text("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff pp\n"
                      "0 1\n0 1\n-0.5 0.5\nITEM: ATOMS id x y\n1 0 0\n2 1 0\n")

@@ -4,7 +4,7 @@ import math
 import pytest
 
 from pyrocrack import InputError
-from pyrocrack import crack_reference as ref
+from pyrocrack.analysis import crack_reference as ref
 
 MATRIX, BROKEN, IFACE, IFACE_BROKEN = 1, 2, 3, 4
 ROW = math.sqrt(3.0) / 2.0
@@ -129,8 +129,10 @@ def test_delamination_counts_and_length():
 
 def test_one_data_file_reader_for_atoms_bonds_and_coefficients(tmp_path):
     """issue 20, item 12: crack_reference.read_data and quasistatic.parse_bond_coeffs read a
-    data file through one reader (pyrocrack.datafile), section keywords with comments included."""
-    from pyrocrack import datafile, quasistatic
+    data file through one reader (pyrocrack.io.datafile), section keywords with comments
+    included."""
+    from pyrocrack.analysis import quasistatic
+    from pyrocrack.io import datafile
     path = tmp_path / "two.data"
     path.write_text("\n".join([
         "LAMMPS data file via write_data", "", "2 atoms", "1 bonds", "1 atom types",

@@ -6,7 +6,10 @@ import pathlib
 import numpy as np
 import pytest
 
-from pyrocrack import InputError, cli, curves, ensemble
+from pyrocrack import InputError, cli
+from pyrocrack.analysis import curves
+from pyrocrack.plot import curve_figures
+from pyrocrack.runs import ensemble
 
 COLUMNS = ["Step", "eps", "eps/eps_c", "broken/bonds", "Nseg_t/l"]
 
@@ -75,7 +78,7 @@ def test_figure_has_a_panel_per_quantity_with_labels_and_legend(two_ensembles):
               for folder in two_ensembles]
     ensembles = [curves.average_ensemble(t, label, "eps/eps_c", ["broken/bonds", "Nseg_t/l"])
                  for t, label in zip(tables, ["m=2", "m=4"])]
-    figure = curves.plot_ensembles(ensembles, "eps/eps_c", ["broken/bonds", "Nseg_t/l"])
+    figure = curve_figures.plot_ensembles(ensembles, "eps/eps_c", ["broken/bonds", "Nseg_t/l"])
     left, right = figure.axes
     assert left.get_ylabel() == "$N_{cracks}/N_{bonds}$ (dimensionless)"
     assert right.get_ylabel() == r"$N_{seg}\,t/l$ (dimensionless)"
@@ -83,7 +86,7 @@ def test_figure_has_a_panel_per_quantity_with_labels_and_legend(two_ensembles):
     # one legend below the panels, hiding no band, saying what line and band are
     legend, = figure.legends
     assert [t.get_text() for t in legend.get_texts()] == ["m=2 (n = 3)", "m=4 (n = 1)"]
-    assert legend.get_title().get_text() == curves.BAND_TEXT
+    assert legend.get_title().get_text() == curve_figures.BAND_TEXT
     assert left.get_legend() is None
     assert left.get_xlim() == (0, 3)
     band = left.collections[0].get_paths()[0].vertices    # m=2: mean +- error at x = 0, 1, 2
@@ -114,15 +117,15 @@ def test_average_png_has_a_labelled_panel_per_quantity(two_ensembles, tmp_path, 
     table = np.loadtxt(capsys.readouterr().out.splitlines()[1:])
     figure, = saved
     panels = [a for a in figure.axes if a.get_ylabel()]
-    assert [a.get_ylabel() for a in panels] == [curves.axis_label("broken/bonds"),
-                                                curves.axis_label("Nseg_t/l")]
+    assert [a.get_ylabel() for a in panels] == [curve_figures.axis_label("broken/bonds"),
+                                                curve_figures.axis_label("Nseg_t/l")]
     for axes, column in zip(panels, (1, 3)):
         line, = axes.get_lines()    # one quantity per axes
         np.testing.assert_allclose(line.get_xdata(), table[:, 0])
         np.testing.assert_allclose(line.get_ydata(), table[:, column])
-        assert axes.get_xlabel() == curves.axis_label("eps/eps_c")
+        assert axes.get_xlabel() == curve_figures.axis_label("eps/eps_c")
         assert len(axes.collections) == 1 and axes.get_legend() is None    # the band, unhidden
-    assert figure.legends[0].get_title().get_text() == curves.BAND_TEXT
+    assert figure.legends[0].get_title().get_text() == curve_figures.BAND_TEXT
     assert [t.get_text() for t in figure.legends[0].get_texts()] == ["m2 (n = 3)"]
 
 
@@ -139,24 +142,24 @@ def test_four_panels_make_a_grid_and_one_keeps_its_title(two_ensembles):
     """issue 20, item 17: four --y made one 4000 x 840 row; one --y clipped the title."""
     tables = curves.load_ensemble(two_ensembles[0])
     ys = ["eps", "broken/bonds", "Nseg_t/l", "Step"]
-    figure = curves.plot_ensembles([curves.average_ensemble(tables, "m2", "eps/eps_c", ys)],
-                                   "eps/eps_c", ys)
+    figure = curve_figures.plot_ensembles([curves.average_ensemble(tables, "m2", "eps/eps_c", ys)],
+                                          "eps/eps_c", ys)
     corners = {(round(a.get_position().x0, 3), round(a.get_position().y0, 3))
                for a in figure.axes}
     assert len({x for x, _ in corners}) == 2 and len({y for _, y in corners}) == 2    # 2 x 2
     width, height = figure.get_size_inches()
     assert width / height < 1.5
-    assert curves.panel_grid(3) == (1, 3) and curves.panel_grid(5) == (2, 3)
-    for title in (curves.DEFAULT_TITLE, "a long title " * 12):
-        one = curves.plot_ensembles([curves.average_ensemble(tables, "m2", "eps/eps_c", ["eps"])],
-                                    "eps/eps_c", ["eps"], title=title)
+    assert curve_figures.panel_grid(3) == (1, 3) and curve_figures.panel_grid(5) == (2, 3)
+    for title in (curve_figures.DEFAULT_TITLE, "a long title " * 12):
+        mean = curves.average_ensemble(tables, "m2", "eps/eps_c", ["eps"])
+        one = curve_figures.plot_ensembles([mean], "eps/eps_c", ["eps"], title=title)
         assert rendered_inside(one, one._suptitle), title
         assert not any(rendered_inside(one, a.yaxis.label) is False for a in one.axes)
 
 
 def test_unknown_labels_fall_back_to_the_column_name():
-    assert curves.axis_label("c_foo[3]") == "c_foo[3]"
-    assert curves.axis_label("closed") == "closed porosity (area fraction)"
+    assert curve_figures.axis_label("c_foo[3]") == "c_foo[3]"
+    assert curve_figures.axis_label("closed") == "closed porosity (area fraction)"
 
 
 def test_temperature_table_and_axis(two_ensembles, tmp_path):
@@ -172,8 +175,8 @@ def test_temperature_table_and_axis(two_ensembles, tmp_path):
                      "--temperature", str(table), "--png", str(png)]) == 0
     assert png.read_bytes()[:4] == b"\x89PNG"
     tables = curves.load_ensemble(two_ensembles[0], ["eps", "broken/bonds"])
-    figure = curves.plot_ensembles([curves.average_ensemble(tables, "m", "eps", ["broken/bonds"])],
-                                   "eps", ["broken/bonds"], (eps, temperature))
+    mean = curves.average_ensemble(tables, "m", "eps", ["broken/bonds"])
+    figure = curve_figures.plot_ensembles([mean], "eps", ["broken/bonds"], (eps, temperature))
     top = [a for a in figure.axes[0].child_axes if a.get_xlabel() == "temperature (K)"]
     assert len(top) == 1
     ticks = top[0].get_xticks()
@@ -199,8 +202,9 @@ def test_temperature_table_must_cover_the_curves(two_ensembles, tmp_path):
     table.write_text("0,300\n0.1,500\n")
     with pytest.raises(InputError, match="covers eps 0 to 0.1"):
         tables = curves.load_ensemble(two_ensembles[0], ["eps", "broken/bonds"])
-        curves.plot_ensembles([curves.average_ensemble(tables, "m", "eps", ["broken/bonds"])],
-                              "eps", ["broken/bonds"], curves.read_temperature(table))
+        mean = curves.average_ensemble(tables, "m", "eps", ["broken/bonds"])
+        curve_figures.plot_ensembles([mean], "eps", ["broken/bonds"],
+                                     curves.read_temperature(table))
 
 
 def test_decreasing_abscissa_is_refused(tmp_path):
@@ -322,9 +326,9 @@ def test_failed_and_unfinished_samples_are_named_and_left_out(tmp_path, capsys):
                      str(csv_path), "--unfinished"]) == 0
     assert {(r["samples"], r["unfinished"]) for r in read_csv(csv_path)} == {("3", "1")}
     tables = curves.load_ensemble(ensemble_folder, unfinished=True)
-    figure = curves.plot_ensembles([curves.average_ensemble(tables, "e", "eps/eps_c",
-                                                            ["broken/bonds"])],
-                                   "eps/eps_c", ["broken/bonds"])
+    figure = curve_figures.plot_ensembles([curves.average_ensemble(tables, "e", "eps/eps_c",
+                                                                   ["broken/bonds"])],
+                                          "eps/eps_c", ["broken/bonds"])
     assert [t.get_text() for t in figure.legends[0].get_texts()] == ["e (n = 3, 1 unfinished)"]
     # nothing finished: an error naming them
     for seed in (1, 2):
@@ -391,7 +395,7 @@ def test_an_undefined_quantity_is_averaged_where_samples_define_it(tmp_path):
     assert float(rows[3]["spacing"]) == pytest.approx(1.2)
     result = curves.average_ensemble(curves.load_ensemble(folder), "spacing", "eps/eps_c",
                                      ["spacing", "broken/bonds"])
-    figure = curves.plot_ensembles([result], "eps/eps_c", ["spacing", "broken/bonds"])
+    figure = curve_figures.plot_ensembles([result], "eps/eps_c", ["spacing", "broken/bonds"])
     twins = [a for a in figure.axes if a.get_ylabel().startswith("samples defining it")]
     assert len(twins) == 1
     assert list(twins[0].lines[0].get_ydata()) == [0, 1, 2, 3]

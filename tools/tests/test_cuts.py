@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from pyrocrack import cuts
+from pyrocrack.analysis import cuts
 from test_snapshot import ROW, scene
 
 
@@ -89,7 +89,7 @@ def renumbered(kind):
 def test_other_bond_types_are_given_as_options(tmp_path, capsys):
     """issue 20, item 16: cuts and snapshot knew only the flagship's bond types 1-4."""
     from pyrocrack import cli
-    from pyrocrack.lattice import bond_types
+    from pyrocrack.io.lattice import bond_types
     from test_snapshot import write_dump
     positions, pairs, kind = lattice(30, 8, broken_line=14.75)
     types = bond_types(["5:6"], ["7:8"])
@@ -118,12 +118,13 @@ def test_other_bond_types_are_given_as_options(tmp_path, capsys):
 
 def test_analysis_modules_import_no_plotting():
     """issue 20, item 16: cuts and quasistatic took their types from snapshot, a plotting
-    module."""
+    module (item 20: every import's direction, test_layout.py)."""
     import subprocess
     import sys
-    code = ("import sys; import pyrocrack.cuts, pyrocrack.quasistatic, pyrocrack.curves; "
+    code = ("import sys; import pyrocrack.analysis.cuts, pyrocrack.analysis.quasistatic, "
+            "pyrocrack.analysis.curves; "
             "print(sorted(m for m in sys.modules if m.startswith('matplotlib') "
-            "or m == 'pyrocrack.snapshot'))")
+            "or m.startswith('pyrocrack.plot')))")
     tools = str(__import__("pathlib").Path(__file__).resolve().parents[1])
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          env={"PYTHONPATH": tools, "PYTHONDONTWRITEBYTECODE": "1"}, check=True)

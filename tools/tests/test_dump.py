@@ -1,7 +1,8 @@
 import numpy as np
 import pytest
 
-from pyrocrack import cli, dump
+from pyrocrack import cli
+from pyrocrack.io import dump
 
 ATOMS = """ITEM: TIMESTEP
 0

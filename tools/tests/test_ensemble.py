@@ -9,7 +9,10 @@ import subprocess
 import numpy as np
 import pytest
 
-from pyrocrack import InputError, cli, curves, dump, ensemble, sample
+from pyrocrack import InputError, cli
+from pyrocrack.analysis import curves
+from pyrocrack.io import dump
+from pyrocrack.runs import ensemble, sample
 
 VERSION = {"lammps": "LAMMPS (4 Jul 2026)", "plugins": {"pyrocrackplugin.so": "ab"}}
 HEADER = "   Step          eps/eps_c      broken"

@@ -1,4 +1,4 @@
-"""Hashin's variational stress analysis with rigid outer plies (tools/pyrocrack/hashin.py,
+"""Hashin's variational stress analysis with rigid outer plies (tools/pyrocrack/theory/hashin.py,
 docs/stress.md): the closed form against its own equations, limits and an independent numerical
 solution."""
 import math
@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from scipy.integrate import simpson, solve_bvp
 
-from pyrocrack import hashin
+from pyrocrack.theory import hashin
 
 E, NU, G = hashin.lattice_constants(100.0)
 T1 = 5.0

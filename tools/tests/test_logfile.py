@@ -7,7 +7,9 @@ import sys
 
 import pytest
 
-from pyrocrack import cli, curves, logfile
+from pyrocrack import cli
+from pyrocrack.analysis import curves
+from pyrocrack.io import logfile
 
 LOG = """LAMMPS (4 Jul 2026)
 Setting up Verlet run ...

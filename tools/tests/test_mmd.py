@@ -1,7 +1,8 @@
-"""The MMD analysis (tools/pyrocrack/nairn.py, tools/pyrocrack/mmd.py, docs/mmd.md): Hashin's
-elastic-ply stress field and Nairn's energy release rates against their own equations, an
-independent numerical solution of the Euler equation, energies integrated from the stress field,
-the limits derived on docs/mmd.md, hashin.py's rigid bars, and the command line."""
+"""The MMD analysis (tools/pyrocrack/theory/nairn.py, tools/pyrocrack/theory/mmd.py,
+docs/mmd.md): Hashin's elastic-ply stress field and Nairn's energy release rates against their
+own equations, an independent numerical solution of the Euler equation, energies integrated from
+the stress field, the limits derived on docs/mmd.md, hashin.py's rigid bars, and the command
+line."""
 import dataclasses
 import math
 import pathlib
@@ -12,7 +13,9 @@ import pytest
 from scipy.integrate import simpson, solve_bvp
 from scipy.optimize import brentq
 
-from pyrocrack import cli, hashin, mmd, nairn
+from pyrocrack import cli
+from pyrocrack.plot import mmd_figures
+from pyrocrack.theory import hashin, mmd, nairn
 
 PARAMS = mmd.load_parameters()
 PLIES = mmd.plies_at(PARAMS, 800.0)          # the paper's laminate at 800 K, SI units
@@ -540,16 +543,16 @@ def test_figures_show_a_curve_per_thickness_and_labelled_axes():
     temperature, misfit = mmd.strain_history(eps_c, 6.2, 50, mmd.DEFAULT_TEMPERATURE_K)
     curves = [mmd.damage_curve(PARAMS, t, mmd.OuterPlies(lam=1.0), temperature, misfit, None)
               for t in (0.1, 0.3)]
-    figure = mmd.plot_crack_density(curves, "strain", eps_c, "title")
+    figure = mmd_figures.plot_crack_density(curves, "strain", eps_c, "title")
     left, right = figure.axes
-    assert left.get_xlabel() == mmd.X_LABELS["strain"]
+    assert left.get_xlabel() == mmd_figures.X_LABELS["strain"]
     assert "N_{seg}" in left.get_ylabel() and "delaminated" in right.get_ylabel()
     density = [line for line in left.get_lines() if line.get_linestyle() == "-"]
     assert len(density) == 2
     np.testing.assert_allclose(density[1].get_ydata(), curves[1].nseg_t_over_l)
     np.testing.assert_allclose(density[1].get_xdata(), curves[1].misfit / eps_c)
     assert [t.get_text() for t in left.get_legend().get_texts()] == ["t = 0.1 mm", "t = 0.3 mm"]
-    figure = mmd.plot_saturation(curves, "strain", eps_c, "title")
+    figure = mmd_figures.plot_saturation(curves, "strain", eps_c, "title")
     saturation = figure.axes[0].get_lines()[0]
     np.testing.assert_allclose(saturation.get_xdata(), [0.1, 0.3])
     np.testing.assert_allclose(saturation.get_ydata(), [c.saturation for c in curves])

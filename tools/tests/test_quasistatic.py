@@ -10,8 +10,10 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize
 
-from pyrocrack import cli, cuts, dump, logfile
-from pyrocrack import quasistatic as qs
+from pyrocrack import cli
+from pyrocrack.analysis import cuts
+from pyrocrack.analysis import quasistatic as qs
+from pyrocrack.io import dump, logfile
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 DECK = TOP / "examples" / "pyrolysis" / "in.pyrolysis"

@@ -11,7 +11,9 @@ import threading
 import time
 
 
-from pyrocrack import cli, dump, ensemble, sample
+from pyrocrack import cli
+from pyrocrack.io import dump
+from pyrocrack.runs import ensemble, sample
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 DECK = TOP / "examples" / "pyrolysis" / "in.pyrolysis"

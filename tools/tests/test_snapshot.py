@@ -7,7 +7,9 @@ import subprocess
 import numpy as np
 import pytest
 
-from pyrocrack import InputError, cli, curves, snapshot
+from pyrocrack import InputError, cli
+from pyrocrack.analysis import curves
+from pyrocrack.plot import snapshot
 
 ROW = math.sqrt(3.0) / 2.0
 NX, NY = 8, 4
@@ -256,7 +258,7 @@ def test_crack_snapshot_of_other_bond_types(dumps, tmp_path, capsys):
     """issue 20, item 16: the flagship's bond types 1-4 were hard-coded; --matrix and
     --interface give another deck's (here 5-8), as compute crack/cluster's keywords do."""
     paths, seg_springs = dumps
-    from pyrocrack.lattice import bond_types
+    from pyrocrack.io.lattice import bond_types
     _, want, _ = snapshot.render_cracks(paths["atoms"], paths["cracks"], paths["bonds"])
     text = paths["bonds"].read_text().split("ITEM: ENTRIES batom1 batom2 btype\n")
     renumbered = [text[0]] + ["\n".join(" ".join(line.split()[:2] + [str(int(line.split()[2]) + 4)])

@@ -7,7 +7,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from pyrocrack import hashin
+from pyrocrack.theory import hashin
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 DECK = TOP / "examples" / "stress" / "in.stress"

@@ -8,7 +8,8 @@ import subprocess
 
 import pytest
 
-from pyrocrack import curves, ensemble
+from pyrocrack.analysis import curves
+from pyrocrack.runs import ensemble
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 SMALL = ["--var", "ny=8", "--var", "steps=1000", "--var", "out=100"]

@@ -4,7 +4,7 @@ import pathlib
 
 import harness
 from harness import check
-from pyrocrack import dump
+from pyrocrack.io import dump
 
 DECK = pathlib.Path(__file__).with_name("in.spring_shrinkage").resolve()
 

@@ -1,6 +1,7 @@
-"""compute crack/cluster against the Python reference (tools/pyrocrack/crack_reference.py) at 1, 2
-and 4 ranks: every global, local and per-atom output, on lattices with spanning straight and
-zig-zag cracks, parallel cracks one spacing apart, micro-cracks, cracks touching one side,
+"""compute crack/cluster against the Python reference
+(tools/pyrocrack/analysis/crack_reference.py) at 1, 2 and 4 ranks: every global, local and
+per-atom output, on lattices with spanning straight and zig-zag cracks, parallel cracks one
+spacing apart, micro-cracks, cracks touching one side,
 delaminations, a crack across the periodic boundary and a random pattern; the profile along x
 (global array) and the segmentation by relief to the last bit at every rank count."""
 import math
@@ -9,9 +10,9 @@ import random
 
 import harness
 from crack_lattice import BROKEN, INTERFACE, MATRIX, SIDE_INTERFACE, Lattice
-from pyrocrack import crack_reference as ref
-from pyrocrack import ply_load
-from pyrocrack.quasistatic import Contact, Spring
+from pyrocrack.analysis import crack_reference as ref
+from pyrocrack.analysis import ply_load
+from pyrocrack.analysis.quasistatic import Contact, Spring
 
 EPS = {MATRIX: 0.08, INTERFACE: 0.05, SIDE_INTERFACE: 0.0}
 R0, RCORE = 1.0, 0.3

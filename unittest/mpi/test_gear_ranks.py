@@ -6,7 +6,7 @@ migration would show as O(1) differences."""
 import pathlib
 
 import harness
-from pyrocrack import dump
+from pyrocrack.io import dump
 from harness import check
 
 DECK = """units lj

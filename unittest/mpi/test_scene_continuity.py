@@ -16,7 +16,7 @@ import pathlib
 
 import harness
 from harness import check
-from pyrocrack import dump, logfile
+from pyrocrack.io import dump, logfile
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 DECK = TOP / "examples" / "pyrolysis" / "in.pyrolysis"

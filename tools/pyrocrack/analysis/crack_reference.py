@@ -11,7 +11,8 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from . import datafile, dump, ply_load
+from ..io import datafile, dump
+from . import ply_load
 
 # names of the global vector entries, in the compute's order
 VECTOR = ["nbonds", "nbroken", "fraction", "ncracks", "nopen", "nseg", "seg_density", "largest",
@@ -61,7 +62,7 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     join, span: the compute's keywords (rhombus: two crack tips one intact spring apart are one
     crack; reach: springs with an atom in the top or bottom row are left out, reaching them spans).
     laws {type: quasistatic.Spring or Contact} and the matrix strain eps give the profile along
-    x (tools/pyrocrack/ply_load.py) with bins about `bin` wide (default the largest r0 of the
+    x (tools/pyrocrack/analysis/ply_load.py) with bins about `bin` wide (default the largest r0 of the
     spring types) over the box's x bounds `box` (xlo, xhi; `periodic` when x is periodic), and
     from it the segmentation by relief (relaxed, share, cut; inclined cuts up to `incline`
     degrees from the vertical) and the delaminations beside its cracks (at least `delamination`

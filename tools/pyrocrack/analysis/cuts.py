@@ -15,8 +15,11 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import maximum_flow
 
-from . import InputError, dump
-from .lattice import FLAGSHIP, boundary_rows, columns, intact_matrix, ply_atoms
+from .. import InputError
+from ..io import dump
+from ..io.dump import columns
+from ..io.lattice import FLAGSHIP
+from .ply import boundary_rows, intact_matrix, ply_atoms
 
 
 def holding_profile(positions, pairs, kind, xs, half_width, types=FLAGSHIP):

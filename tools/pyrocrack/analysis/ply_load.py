@@ -364,7 +364,8 @@ def read_profile(path):
     deck's profile file (fix ave/time mode vector of compute crack/cluster's array; files
     written before the inclined cuts have 5 columns). A resumed run appends to it and repeats
     the steps after its restart file: the last block of a step is kept."""
-    from . import InputError, read_lines
+    from .. import InputError
+    from ..io.text import read_lines
     blocks, lines, k = {}, [line.split() for line in read_lines(path)
                             if line.strip() and not line.startswith("#")], 0
     while k < len(lines):

@@ -22,9 +22,14 @@ import numpy as np
 from scipy.sparse import coo_matrix, identity
 from scipy.sparse.linalg import splu
 
-from . import InputError, crack_reference, datafile, dump, logfile, read_lines, sample
-from .lattice import (BOTTOM_BAR, FLAGSHIP, FLAGSHIP_ATOMS, INTERFACE, INTERFACE_BROKEN, LEFT_BAR,
-                      MATRIX, MATRIX_BROKEN, PLY, RIGHT_BAR, TOP_BAR, columns)
+from .. import InputError
+from ..io import datafile, dump, logfile
+from ..io.dump import columns
+from ..io.lattice import (BOTTOM_BAR, FLAGSHIP, FLAGSHIP_ATOMS, INTERFACE, INTERFACE_BROKEN,
+                          LEFT_BAR, MATRIX, MATRIX_BROKEN, PLY, RIGHT_BAR, TOP_BAR)
+from ..io.text import read_lines
+from ..runs import sample
+from . import crack_reference
 
 MOVING_BARS = FLAGSHIP_ATOMS.moving
 ROW = math.sqrt(3.0) / 2.0

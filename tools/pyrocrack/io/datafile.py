@@ -2,7 +2,8 @@
 needs them (crack_reference's atoms and bonds, quasistatic's bond coefficients)."""
 import pathlib
 
-from . import InputError, read_lines
+from .. import InputError
+from .text import read_lines
 
 # the section keywords of LAMMPS's data file format (read_data doc page) that write_data writes
 SECTIONS = ("Atoms", "Velocities", "Masses", "Ellipsoids", "Lines", "Triangles", "Bodies",

@@ -1,7 +1,8 @@
 """Read LAMMPS text dumps (custom/atom and local styles) into numpy arrays."""
 import numpy as np
 
-from . import InputError, read_lines
+from .. import InputError
+from .text import read_lines
 
 
 def split(path, truncated_ok=False):
@@ -76,3 +77,15 @@ def snapshot_at(path, step=None):
         raise InputError(f"{path}: no snapshot" + ("" if step is None else f" at step {step}") +
                          have)
     return parse(path, chosen[-1])
+
+
+def columns(path, snapshot, names):
+    """{name: column} of a snapshot; InputError naming the dump if one is missing."""
+    _, have, data = snapshot
+    missing = [n for n in names if n not in have]
+    if missing:
+        # a dump local in place of the atom dump is the likely mistake: say what is needed
+        atoms = " (an atom dump: dump custom ... id x y)" if "x" in missing else ""
+        raise InputError(f"{path}: no column {', '.join(missing)}{atoms} (have: "
+                         f"{' '.join(have) or 'none'})")
+    return {n: data[:, have.index(n)] for n in names}

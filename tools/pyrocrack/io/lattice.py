@@ -1,7 +1,7 @@
 """What the tools read from a deck's dumps about its lattice: which bond types are matrix and
 interface springs (and the types they break into), which atom types are the ply and the bars,
-a dump's columns, the ply's top and bottom rows. No plotting here: snapshot, cuts and
-quasistatic all use it.
+as the commands' options give them. The ply's atoms and rows from these types:
+pyrocrack.analysis.ply; a dump's columns: pyrocrack.io.dump.columns.
 
 The defaults are the types of examples/pyrolysis/in.pyrolysis; other decks give theirs with the
 commands' --matrix and --interface options (as compute crack/cluster's matrix and interface
@@ -11,7 +11,7 @@ import dataclasses
 
 import numpy as np
 
-from . import InputError
+from .. import InputError
 
 # bond types of examples/pyrolysis/in.pyrolysis
 MATRIX, MATRIX_BROKEN, INTERFACE, INTERFACE_BROKEN = 1, 2, 3, 4
@@ -131,49 +131,3 @@ def bond_types(matrix=None, interface=None):
     if twice:
         raise InputError(f"bond type {twice[0]} is given twice in {types.describe()}")
     return types
-
-
-def columns(path, snapshot, names):
-    """{name: column} of a snapshot; InputError naming the dump if one is missing."""
-    _, have, data = snapshot
-    missing = [n for n in names if n not in have]
-    if missing:
-        # a dump local in place of the atom dump is the likely mistake: say what is needed
-        atoms = " (an atom dump: dump custom ... id x y)" if "x" in missing else ""
-        raise InputError(f"{path}: no column {', '.join(missing)}{atoms} (have: "
-                         f"{' '.join(have) or 'none'})")
-    return {n: data[:, have.index(n)] for n in names}
-
-
-def ply_atoms(count, pairs, kind, types=FLAGSHIP):
-    """Which of `count` atom IDs are the ply's: those of matrix springs, intact or broken."""
-    ply = np.zeros(count, dtype=bool)
-    ply[pairs[np.isin(kind, types.matrix_all)].ravel()] = True
-    return ply
-
-
-def intact_matrix(pairs, kind, types=FLAGSHIP):
-    """The atom pairs of the intact matrix springs; InputError when there are none (another
-    deck's types need --matrix)."""
-    intact = pairs[np.isin(kind, types.matrix_intact)]
-    if not len(intact):
-        raise InputError(f"the bond dump has no intact matrix springs (btype "
-                         f"{' '.join(map(str, types.matrix_intact))}; other types: --matrix)")
-    return intact
-
-
-def boundary_rows(positions, pairs, kind, ply, spacing, types=FLAGSHIP):
-    """Which atoms are the ply's top and bottom rows, and the interface springs (ply atom first)
-    with their mask among all springs."""
-    # the beams keep their x, so the beam atoms over the ply's x range are those of the top and
-    # bottom beams, and the ply atoms bonded to them are the top and bottom rows, corners
-    # included (compute crack/cluster's top and bottom)
-    interface_kind = np.isin(kind, types.interface_all)
-    interface = pairs[interface_kind]
-    interface = np.where(ply[interface[:, :1]], interface, interface[:, ::-1])
-    ply_x = positions[ply, 0]
-    beam_x = positions[interface[:, 1], 0]
-    over_ply = (beam_x > ply_x.min() - 0.25 * spacing) & (beam_x < ply_x.max() + 0.25 * spacing)
-    top_or_bottom = np.zeros(len(positions), dtype=bool)
-    top_or_bottom[interface[over_ply, 0]] = True
-    return top_or_bottom, interface, interface_kind

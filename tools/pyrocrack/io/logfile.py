@@ -7,7 +7,8 @@ a word, a gap in the record (tools/tests/test_logfile.py shows both).
 """
 import bisect
 
-from . import InputError, read_lines
+from .. import InputError
+from .text import read_lines
 
 
 def _number(word):

@@ -7,9 +7,12 @@ import pathlib
 
 import numpy as np
 
-from . import InputError, dump, logfile, sample
-# columns stays importable from here (examples/segmentation/analyse.py takes it from snapshot)
-from .lattice import FLAGSHIP, boundary_rows, columns, intact_matrix, ply_atoms
+from .. import InputError
+from ..analysis.ply import boundary_rows, intact_matrix, ply_atoms
+from ..io import dump, logfile
+from ..io.dump import columns
+from ..io.lattice import FLAGSHIP
+from ..runs import sample
 
 # kinds of broken springs, in drawing order (the last on top): colour, legend text
 KINDS = {
@@ -83,7 +86,7 @@ def relief_bands(profile_path, step):
     file of 5 columns; column 6: the incline of the cut it was counted along), widened to whole
     bins; x from and to are at the ply's mid-height. A crack across the ends of a periodic ply
     is two runs of one number."""
-    from . import ply_load
+    from ..analysis import ply_load
     profiles = ply_load.read_profile(profile_path)
     if step not in profiles:
         raise InputError(f"{profile_path}: no profile at step {step} (has "

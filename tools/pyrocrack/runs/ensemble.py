@@ -20,7 +20,10 @@ import subprocess
 import sys
 import tempfile
 
-from . import InputError, logfile, read_text, sample
+from .. import InputError
+from ..io import logfile
+from ..io.text import read_text
+from . import sample
 
 
 class SampleError(Exception):

@@ -15,7 +15,9 @@ import os
 import pathlib
 import re
 
-from . import InputError, dump, logfile, read_lines
+from .. import InputError
+from ..io import dump, logfile
+from ..io.text import read_lines
 
 RECORD = "sample.json"
 FINISHED = "finished"

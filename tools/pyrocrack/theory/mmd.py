@@ -1,8 +1,9 @@
 """`pyrocrack mmd`: the micro-mechanics-of-damage (MMD) analysis the paper compares with (section
 "Analytical model"): Hashin's stress analysis of the cracked [0/90]s with elastic outer plies and
-Nairn's energy release rates (tools/pyrocrack/nairn.py) drive the segmentation crack density and
+Nairn's energy release rates (tools/pyrocrack/theory/nairn.py) drive the segmentation crack density and
 the delaminations of the 90° ply under its misfit (thermal) strain, with the paper's laminate data
-(tools/pyrocrack/data/pyrolysis_laminate.json). docs/mmd.md."""
+(tools/pyrocrack/data/pyrolysis_laminate.json). docs/mmd.md. The figures:
+pyrocrack.plot.mmd_figures; the command's options: pyrocrack.cli."""
 import csv
 import dataclasses
 import importlib.resources
@@ -13,7 +14,9 @@ import pathlib
 import numpy as np
 from scipy.optimize import brentq
 
-from . import InputError, nairn, read_pairs
+from .. import InputError
+from ..io.text import read_pairs
+from . import nairn
 
 PARAMETER_FILE = "pyrolysis_laminate.json"
 PROPERTY_NAMES = ("E_xUD", "E_zUD", "nu_xzUD", "G_yzUD", "G_xzUD", "nu_yzUD")
@@ -321,89 +324,6 @@ def summary_lines(curves, eps_c, with_temperature):
                f"{sat:>20}  {c.nseg_t_over_l[-1]:>10.4f}")
 
 
-def x_values(curve, x, eps_c):
-    return curve.temperature if x == "temperature" else curve.misfit / eps_c
-
-
-X_LABELS = {"strain": r"misfit strain $\varepsilon/\varepsilon_c$ (dimensionless)",
-            "temperature": "temperature $T$ (K)"}
-
-
-def plot_crack_density(curves, x, eps_c, title):
-    """A Figure, per outer-ply choice (a row): (a) N_seg t/l, a dot where delamination starts,
-    and (b) the delaminated fraction (d1 + d2)/(2a) of the interface, against strain or
-    temperature, one colour per 90° ply thickness. (matplotlib's Figure without pyplot: no
-    backend is chosen here.)"""
-    from matplotlib import colormaps
-    from matplotlib.figure import Figure
-
-    families = list(dict.fromkeys(c.outer for c in curves))
-    figure = Figure(figsize=(11.0, 0.6 + 3.9 * len(families)))
-    panels = figure.subplots(len(families), 2, squeeze=False)
-    thicknesses = sorted({c.t_mm for c in curves})
-    colour_of = dict(zip(thicknesses,
-                         colormaps["viridis"](np.linspace(0.0, 0.85, len(thicknesses)))))
-    letters = iter("abcdefghijklmnopqrstuvwxyz")
-    for outer, (left, right) in zip(families, panels):
-        for c in (c for c in curves if c.outer == outer):
-            xs = x_values(c, x, eps_c)
-            colour = colour_of[c.t_mm]
-            left.plot(xs, c.nseg_t_over_l, color=colour, label=f"t = {c.t_mm:g} mm")
-            right.plot(xs, c.delaminated, color=colour, label=f"t = {c.t_mm:g} mm")
-            if c.first_delamination is not None:
-                d = c.first_delamination
-                left.plot(xs[d], c.nseg_t_over_l[d], "o", color=colour, markersize=4)
-        left.set_ylabel(r"segmentation crack density $N_{seg}\,t/l = t/(2a)$ (dimensionless)",
-                        fontsize=9)
-        right.set_ylabel(r"delaminated fraction $(d_1 + d_2)/(2a)$ (dimensionless)", fontsize=9)
-        left.set_title(f"({next(letters)}) crack density, {outer.label}; dot: delamination "
-                       "starts", fontsize=10)
-        right.set_title(f"({next(letters)}) delamination, {outer.label}", fontsize=10)
-        for axes, corner in ((left, "lower right"), (right, "upper left")):
-            axes.set_xlabel(X_LABELS[x])
-            axes.grid(alpha=0.3)
-            axes.set_ylim(bottom=0.0, top=1.12 * max(axes.get_ylim()[1], 1e-3))
-            axes.legend(fontsize=8, title="90° ply thickness", title_fontsize=8, loc=corner)
-    figure.suptitle(title, fontsize=9)
-    figure.tight_layout()
-    return figure
-
-
-def plot_saturation(curves, x, eps_c, title):
-    """A Figure of (a) the segment ratio at saturation against the 90° ply thickness, (b) the
-    onsets of segmentation and delamination: the paper's Fig. 3dplot."""
-    from matplotlib.figure import Figure
-
-    figure = Figure(figsize=(10.5, 4.2))
-    left, right = figure.subplots(1, 2)
-    for outer in dict.fromkeys(c.outer for c in curves):
-        mine = sorted((c for c in curves if c.outer == outer), key=lambda c: c.t_mm)
-        t = [c.t_mm for c in mine]
-        sat = [np.nan if c.saturation is None else c.saturation for c in mine]
-        line, = left.plot(t, sat, "o-", label=outer.label)
-
-        def onset(c, step):
-            return np.nan if step is None else x_values(c, x, eps_c)[step]
-
-        right.plot(t, [onset(c, c.first_crack) for c in mine], "o-", color=line.get_color(),
-                   label=f"segmentation, {outer.label}")
-        right.plot(t, [onset(c, c.first_delamination) for c in mine], "s--",
-                   color=line.get_color(), label=f"delamination, {outer.label}")
-    left.set_xlabel("90° ply thickness $t = 2t_1$ (mm)")
-    left.set_ylabel(r"saturation $N_{seg}\,t/l = t/(2a)$ (dimensionless)")
-    left.set_title("(a) segment thickness/width ratio at saturation", fontsize=10)
-    right.set_xlabel("90° ply thickness $t = 2t_1$ (mm)")
-    right.set_ylabel("initiation " + X_LABELS[x])
-    right.set_title("(b) initiation of segmentation and delamination", fontsize=10)
-    for axes in (left, right):
-        axes.grid(alpha=0.3)
-        axes.legend(fontsize=7)
-    left.set_ylim(bottom=0.0, top=1.15 * np.nanmax([c.saturation or 0.0 for c in curves] + [0.1]))
-    figure.suptitle(title, fontsize=9)
-    figure.tight_layout()
-    return figure
-
-
 def outer_choices(lambdas, t2s):
     choices = [OuterPlies(lam=v) for v in lambdas or ()] + [OuterPlies(t2_mm=v) for v in t2s or ()]
     for choice in choices:
@@ -411,83 +331,3 @@ def outer_choices(lambdas, t2s):
         if not value > 0:
             raise InputError(f"--lambda and --outer-thickness must be positive, not {value}")
     return choices or [OuterPlies(lam=1.0)]
-
-
-def command(args):
-    """The `pyrocrack mmd` command (options: register)."""
-    params = load_parameters(args.params)
-    eps_c = critical_strain(params, args.eps_c)
-    if args.steps < 10:
-        raise InputError(f"--steps must be 10 or more, not {args.steps}")
-    if args.g_mc is not None and not args.g_mc > 0:
-        raise InputError(f"--g-mc must be positive, not {args.g_mc}")
-    x = args.x or ("temperature" if args.curve else "strain")
-    if x == "temperature" and not args.curve:
-        raise InputError("temperatures need --curve CSV (T in K, misfit strain): the paper shows "
-                         "its thermal strain only as a figure, so the table is yours to give")
-    if args.curve:
-        temperature, misfit = curve_history(*read_strain_curve(args.curve, args.strain_percent),
-                                            args.steps)
-        where = f"along {pathlib.Path(args.curve).name}"
-    else:
-        if not args.eps_max > 0:
-            raise InputError(f"--eps-max must be positive, not {args.eps_max}")
-        temperature, misfit = strain_history(eps_c, args.eps_max, args.steps, args.temperature)
-        plies_at(params, args.temperature)          # the temperature's check, before the work
-        where = f"properties at T = {args.temperature:g} K"
-    curves = [damage_curve(params, t, outer, temperature, misfit, args.g_mc)
-              for outer in outer_choices(args.lam, args.outer_thickness)
-              for t in args.thickness or DEFAULT_THICKNESSES_MM]
-    title = (f"MMD analysis (Hashin's stresses, Nairn's energy release rates), {where}\n"
-             rf"$G_{{mc}} = G_{{dc}}$ = {args.g_mc or params['G_mc_J_per_m2']:g} J/m², "
-             rf"$\varepsilon_c$ = {100 * eps_c:g} % (the paper's 1.0176 read as percent)")
-    for line in summary_lines(curves, eps_c, with_temperature=bool(args.curve)):
-        print(line)
-    if args.csv:
-        write_csv(args.csv, curves, eps_c)
-        print(f"wrote {args.csv}")
-    if args.png:
-        plot_crack_density(curves, x, eps_c, title).savefig(args.png, dpi=150)
-        print(f"wrote {args.png}")
-    if args.saturation_png:
-        plot_saturation(curves, x, eps_c, title).savefig(args.saturation_png, dpi=150)
-        print(f"wrote {args.saturation_png}")
-    return 0
-
-
-def register(sub):
-    """Add the `mmd` subcommand to the CLI's subparsers."""
-    mmd = sub.add_parser("mmd", help="the paper's analytic MMD model: segmentation crack density "
-                         "and delamination of the 90° ply (Hashin, Nairn) against strain or "
-                         "temperature (docs/mmd.md)")
-    # several values: --thickness 0.1 0.2, or the option repeated (argparse extend; a default
-    # list would be extended too, so the defaults are filled in after parsing)
-    mmd.add_argument("--thickness", type=float, nargs="+", action="extend", metavar="MM",
-                     help="90° ply thicknesses t = 2 t1 in mm (default the paper's 0.1 0.2 0.3 "
-                     "0.4 0.5)")
-    mmd.add_argument("--lambda", dest="lam", type=float, nargs="+", action="extend", metavar="L",
-                     help="outer-ply ratio t2/t1 (0° ply thickness over the 90° ply's half "
-                     "thickness), one curve family each (default 1 when no --outer-thickness)")
-    mmd.add_argument("--outer-thickness", type=float, nargs="+", action="extend", metavar="MM",
-                     help="fixed 0° ply thickness t2 in mm, one curve family each")
-    mmd.add_argument("--curve", help="CSV of temperature (K) and misfit strain (the 90° ply's "
-                     "shrinkage relative to the 0° plies, a fraction), rows in heating order")
-    mmd.add_argument("--strain-percent", action="store_true",
-                     help="the --curve strain column is in percent")
-    mmd.add_argument("--x", choices=("strain", "temperature"), help="abscissa of the figures "
-                     "(default temperature with --curve, else strain eps/eps_c)")
-    mmd.add_argument("--temperature", type=float, default=DEFAULT_TEMPERATURE_K,
-                     help="without --curve: temperature (K) of the properties (default 773)")
-    mmd.add_argument("--eps-max", type=float, default=6.2, help="without --curve: largest "
-                     "misfit in eps/eps_c (default 6.2, the flagship simulation's range)")
-    mmd.add_argument("--steps", type=int, default=2000, help="load steps (default 2000)")
-    mmd.add_argument("--params", help="laminate parameter file (default: the paper's, "
-                     "pyrocrack/data/pyrolysis_laminate.json)")
-    mmd.add_argument("--eps-c", type=float, help="eps_c in percent (default the file's: "
-                     "1.0176, printed without a unit, read as percent)")
-    mmd.add_argument("--g-mc", type=float, help="G_mc = G_dc in J/m^2 (default the file's 55.7)")
-    mmd.add_argument("--csv", help="write every laminate's curve (long format) to this CSV")
-    mmd.add_argument("--png", help="crack density figure")
-    mmd.add_argument("--saturation-png", help="saturation and onsets against ply thickness")
-    mmd.set_defaults(func=command)
-    return mmd

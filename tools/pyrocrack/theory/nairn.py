@@ -22,7 +22,8 @@ import dataclasses
 
 import numpy as np
 
-from . import InputError, hashin
+from .. import InputError
+from . import hashin
 
 
 @dataclasses.dataclass(frozen=True)

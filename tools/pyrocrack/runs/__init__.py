@@ -1,0 +1,1 @@
+"""Sample folders and ensembles of LAMMPS runs. Imports only pyrocrack.io."""

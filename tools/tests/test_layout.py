@@ -1,0 +1,115 @@
+"""The layout of tools/pyrocrack (issue 20, item 20): imports run one way only,
+io <- runs <- analysis <- theory <- plot <- cli, and only plot (and cli's choice of the backend)
+imports matplotlib. Read from the modules' source with ast, so an import inside a function
+counts too."""
+import ast
+import pathlib
+
+PACKAGE = pathlib.Path(__file__).resolve().parents[1] / "pyrocrack"
+
+# the layers, lowest first: a module may import from its own layer and those below it. The
+# package itself (pyrocrack/__init__.py: InputError, __version__) is below them all.
+LAYERS = ["io", "runs", "analysis", "theory", "plot", "cli"]
+PLOTTING = {"plot", "cli"}       # cli chooses the backend (matplotlib.use), plot draws
+
+
+def modules(root=PACKAGE):
+    """{dotted name: path} of every module of the package."""
+    found = {}
+    for path in sorted(root.rglob("*.py")):
+        parts = list(path.relative_to(root.parent).with_suffix("").parts)
+        if parts[-1] == "__init__":
+            parts.pop()
+        found[".".join(parts)] = path
+    return found
+
+
+def layer_of(name):
+    """The layer of a dotted module name of the package ("pyrocrack" itself: None, the base);
+    "__main__" is the command line's."""
+    parts = name.split(".")
+    if len(parts) == 1:
+        return None
+    first = "cli" if parts[1] == "__main__" else parts[1]
+    return first if first in LAYERS else "(in no layer)"
+
+
+def imports(name, path, known):
+    """The (line, imported module) of a module: the package's modules by their dotted names
+    (`from . import x` names pyrocrack.x when that is a module), others by their top name."""
+    package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+    found = []
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"), str(path))):
+        if isinstance(node, ast.Import):
+            found += [(node.lineno, alias.name) for alias in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")
+                base = base[:len(base) - node.level + 1]
+                source = ".".join(base + ([node.module] if node.module else []))
+            else:
+                source = node.module
+            for alias in node.names:
+                child = f"{source}.{alias.name}"
+                found.append((node.lineno, child if child in known else source))
+    return found
+
+
+def violations(root=PACKAGE):
+    """Lines naming each import against the direction, each module in no layer, and each
+    import of matplotlib outside plot and cli."""
+    known = modules(root)
+    wrong = []
+    for name, path in known.items():
+        mine = layer_of(name)
+        where = path.relative_to(root.parent)
+        if mine == "(in no layer)":
+            wrong.append(f"{where}: in no layer (one of {', '.join(LAYERS)})")
+        for line, target in imports(name, path, known):
+            if target.split(".")[0] == "matplotlib" and mine not in PLOTTING:
+                wrong.append(f"{where}:{line}: imports {target} (only plot draws)")
+            if target.split(".")[0] != "pyrocrack" or mine == "(in no layer)":
+                continue
+            theirs = layer_of(target)
+            if theirs is None or theirs == "(in no layer)":
+                continue
+            if mine is None or LAYERS.index(theirs) > LAYERS.index(mine):
+                wrong.append(f"{where}:{line}: {mine or 'the package'} imports {target} "
+                             f"({theirs})")
+    return wrong
+
+
+def test_imports_run_one_way():
+    assert violations() == []
+
+
+def test_every_layer_is_there():
+    """The layers exist, so that the test above does not pass on an empty package."""
+    known = modules()
+    assert {layer_of(n) for n in known} >= set(LAYERS)
+    assert "pyrocrack.cli" in known and "pyrocrack.__main__" in known
+
+
+def test_the_check_sees_a_wrong_import(tmp_path):
+    """The check itself: an io module importing analysis, analysis importing matplotlib or
+    plot, a module outside the layers, and a relative import from the package's top."""
+    root = tmp_path / "pyrocrack"
+    for folder in ("io", "analysis", "plot"):
+        (root / folder).mkdir(parents=True)
+        (root / folder / "__init__.py").write_text("")
+    (root / "__init__.py").write_text("class InputError(Exception):\n    pass\n")
+    (root / "io" / "dump.py").write_text("from .. import InputError\n\n\ndef f():\n"
+                                         "    from ..analysis import cuts\n")
+    (root / "analysis" / "cuts.py").write_text("import matplotlib\nfrom ..plot import snapshot\n"
+                                               "from ..io import dump\n")
+    (root / "plot" / "snapshot.py").write_text("from matplotlib.figure import Figure\n"
+                                               "from ..analysis import cuts\n")
+    (root / "curves.py").write_text("from .io import dump\nimport matplotlib.figure\n")
+    found = violations(root)
+    assert found == ["pyrocrack/analysis/cuts.py:1: imports matplotlib (only plot draws)",
+                     "pyrocrack/analysis/cuts.py:2: analysis imports pyrocrack.plot.snapshot "
+                     "(plot)",
+                     "pyrocrack/curves.py: in no layer (one of io, runs, analysis, theory, plot, "
+                     "cli)",
+                     "pyrocrack/curves.py:2: imports matplotlib.figure (only plot draws)",
+                     "pyrocrack/io/dump.py:5: io imports pyrocrack.analysis.cuts (analysis)"]
