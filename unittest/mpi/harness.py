@@ -6,6 +6,7 @@ PYROCRACK_LMP (the lmp wrapper) and PYROCRACK_MPIEXEC (mpirun).
 """
 import os
 import pathlib
+import re
 import subprocess
 
 LMP = os.environ.get("PYROCRACK_LMP", "lmp")
@@ -39,7 +40,9 @@ def run_lmp(deck, nprocs, workdir, variables=None, timeout=600):
     proc = subprocess.run(cmd, cwd=workdir, env=mpi_env(), capture_output=True, text=True,
                           timeout=timeout)
     log = (workdir / "log.lammps").read_text() if (workdir / "log.lammps").exists() else ""
-    if proc.returncode != 0 or "ERROR" in log:
+    # LAMMPS's errors start a line ("ERROR: ...", "ERROR on proc N: ..."); the deck's echoed
+    # comments may name the word
+    if proc.returncode != 0 or re.search(r"^ERROR", log, re.MULTILINE):
         raise RuntimeError(f"{' '.join(cmd)} failed (rc {proc.returncode}):\n"
                            f"{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}\n{log[-3000:]}")
     return log
