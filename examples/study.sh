@@ -7,16 +7,23 @@ nx=${NX:-800}
 seeds=${SEEDS:-1-9}
 jobs=${JOBS:-1}
 
+# launch [ensemble options...]: one `pyrocrack ensemble` of the flagship deck in the background,
+# waiting for the running ones after every JOBS of them (`wait` for the last ones)
+launched=0
+launch() {
+  "$bin/pyrocrack" ensemble ../pyrolysis/in.pyrolysis --lmp "$bin/lmp" --seeds "$seeds" \
+    --var nx="$nx" "$@" &
+  launched=$((launched + 1))
+  [ $((launched % jobs)) -eq 0 ] && wait
+  return 0
+}
+
 # run_ensembles NAME "VALUES" [ensemble options...]: runs/NAME<value> with -var NAME <value>
 run_ensembles() {
   name=$1 values=$2
   shift 2
-  n=0
   for value in $values; do
-    "$bin/pyrocrack" ensemble ../pyrolysis/in.pyrolysis --lmp "$bin/lmp" --seeds "$seeds" \
-      --out "runs/$name$value" --var nx="$nx" --var "$name=$value" "$@" &
-    n=$((n + 1))
-    [ $((n % jobs)) -eq 0 ] && wait
+    launch --out "runs/$name$value" --var "$name=$value" "$@"
   done
   wait
 }

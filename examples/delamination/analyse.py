@@ -21,6 +21,7 @@ delam_min; default 0.5), -L<n> of n lattice spacings at every thickness.
 Usage: /usr/bin/python3 examples/delamination/analyse.py [runs] [--figures docs/figures]
 """
 import argparse
+import importlib.util
 import json
 import math
 import pathlib
@@ -32,6 +33,20 @@ import numpy as np
 TOP = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(TOP / "tools"))
 from pyrocrack.runs import sample  # noqa: E402
+
+
+def _segmentation_study():
+    """examples/segmentation/analyse.py (the same file name as this one, so loaded by path): its
+    ensemble statistics, the MMD's initiation strains and the rows-to-mm scale."""
+    path = TOP / "examples" / "segmentation" / "analyse.py"
+    spec = importlib.util.spec_from_file_location("segmentation_analyse", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+SEGMENTATION = _segmentation_study()
+mean_and_error = SEGMENTATION.mean_and_error
 
 SATURATION_LOAD = 0.1
 HIGH_DENSITY = 0.8
@@ -66,15 +81,6 @@ def sample_measures(folder):
         "curve": {"strain": strain.tolist(), "delaminated": list(map(float, record["delaminated"])),
                   "density": density.tolist()},
     }
-
-
-def mean_and_error(values):
-    values = np.asarray(values, dtype=float)
-    good = ~np.isnan(values)
-    if not good.any():
-        return math.nan, math.nan
-    error = float(values[good].std(ddof=1) / math.sqrt(good.sum())) if good.sum() > 1 else 0.0
-    return float(values[good].mean()), error
 
 
 def ensemble(folder):
@@ -192,11 +198,10 @@ def plot_onsets(results, path):
 def plot_thickness(results, path):
     """The paper's Fig. 3dplot (b) from the simulation: onsets of segmentation and delamination
     against ply thickness, for interfaces that delaminate, next to the MMD's initiation."""
-    sys.path.insert(0, str(TOP / "examples" / "segmentation"))
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from analyse import mmd_onsets, rows_to_mm    # examples/segmentation/analyse.py
+    mmd_onsets, rows_to_mm = SEGMENTATION.mmd_onsets, SEGMENTATION.rows_to_mm
     nys = (10, 20, 40)
     figure, axes = plt.subplots(figsize=(12, 5.2))
     for k, f0 in enumerate(("0.15", "0.175", "0.2")):

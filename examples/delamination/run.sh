@@ -13,14 +13,6 @@
 cd "$(dirname "$0")"
 SEEDS=${SEEDS:-1-3}
 . ../study.sh
-n=0
-launch() {
-  "$bin/pyrocrack" ensemble ../pyrolysis/in.pyrolysis --lmp "$bin/lmp" --seeds "$seeds" \
-    --var nx="$nx" "$@" &
-  n=$((n + 1))
-  [ $((n % jobs)) -eq 0 ] && wait
-  return 0
-}
 for ny in 10 20 40; do
   for F0i in 0.1 0.125 0.15 0.175 0.2 0.3 0.6; do
     launch --out "runs/F0i$F0i-mi4-ki100-ny$ny" --var ny=$ny --var F0i=$F0i

@@ -16,14 +16,6 @@ SEEDS=${SEEDS:-1-3}
 . ../study.sh
 F0i=$(sed -n 's/^variable F0i *index *\([0-9.]*\).*/\1/p' ../pyrolysis/in.pyrolysis)
 strong_F0i=$(awk "BEGIN { print 5 * $F0i }")
-n=0
-launch() {
-  "$bin/pyrocrack" ensemble ../pyrolysis/in.pyrolysis --lmp "$bin/lmp" --seeds "$seeds" \
-    --var nx="$nx" "$@" &
-  n=$((n + 1))
-  [ $((n % jobs)) -eq 0 ] && wait
-  return 0
-}
 for cell in "2 20" "4 20" "10 20" "4 10" "4 40"; do
   set -- $cell
   launch --out "runs/long-m$1-ny$2" --var m=$1 --var ny=$2 --var eps_max=0.3 --var steps=28570

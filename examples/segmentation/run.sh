@@ -8,17 +8,13 @@
 cd "$(dirname "$0")"
 SEEDS=${SEEDS:-1-3}
 . ../study.sh
-n=0
 for m in 2 4 10; do
   for ny in 10 20 30 40 60; do
     # at ny = 60 the corner springs of the side bars break faster than dt = 0.035 resolves
     # (the bond style's overshoot check stops the run): the former default dt, same loading time
     timestep=""
     [ $ny = 60 ] && timestep="--var dt=0.01 --var steps=20000"
-    "$bin/pyrocrack" ensemble ../pyrolysis/in.pyrolysis --lmp "$bin/lmp" --seeds "$seeds" \
-      --out "runs/m$m-ny$ny" --var nx="$nx" --var m=$m --var ny=$ny $timestep "$@" &
-    n=$((n + 1))
-    [ $((n % jobs)) -eq 0 ] && wait
+    launch --out "runs/m$m-ny$ny" --var m=$m --var ny=$ny $timestep "$@"
   done
 done
 wait
