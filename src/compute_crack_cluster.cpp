@@ -161,8 +161,8 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), bond(nullptr), side_bit{}, outside(0u), outside_given(false),
     thickness_user(0.0), length_user(0.0), periodic_x(false), span_rule(SPAN_INSIDE),
     join_rhombus(false), segmentation_rule(SEG_RELIEF), bin_wanted(0.0), bins_unknown(false),
-    incline(MY_PI / 3.0), delamination_length(0.5), row_count(1), analysed_step(-1), nmax(0), maxbond(0), nstored(nullptr),
-    stored_partner(nullptr), stored_type(nullptr), crack_of_atom(nullptr), maxlocal(0),
+    incline(MY_PI / 3.0), delamination_length(0.5), row_count(1), analysed_step(-1), nmax(0),
+    maxbond(0), nstored(nullptr), stored_partner(nullptr), stored_type(nullptr), crack_of_atom(nullptr), maxlocal(0),
     local_rows(nullptr), nlocal_rows(0), local_rows_current(false), profile_rows(nullptr)
 {
   if (atom->avec->bonds_allow == 0)
@@ -482,7 +482,7 @@ void ComputeCrackCluster::init()
   if (join_rhombus) require_rhombus_ghosts();
   count_rows();
 
-  // per atom: position, count, then (partner, type) of every stored bond
+  // per ghost: the count, then (partner, type) of every stored bond
   comm_forward = 1 + 2 * atom->bond_per_atom;
   analysed_step = -1;
 }
@@ -637,7 +637,7 @@ void ComputeCrackCluster::grow_peratom()
   if (atom->nmax > nmax || bpa != maxbond) {
     nmax = atom->nmax;
     maxbond = bpa;
-      memory->destroy(nstored);
+    memory->destroy(nstored);
     memory->destroy(stored_partner);
     memory->destroy(stored_type);
     memory->destroy(crack_of_atom);

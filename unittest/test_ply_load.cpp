@@ -6,8 +6,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <random>
+#include <vector>
 
 using namespace pyrocrack::load;
 
@@ -315,4 +317,38 @@ TEST(PlyLoadInclined, AnInclinedCutThatLeavesThePlyReadsItsEnd)
   EXPECT_EQ(inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 12, Relief())
                 .size(),
             1u);
+}
+
+TEST(PlyLoadRows, RowsFollowTheHeightOfAShrunkPly)
+{
+  // 20 rows of a ply whose height has shrunk by 3 % (eps^m = 0.16): each lattice row keeps its
+  // own band; bands of the undeformed row height from the lowest row put two rows into one
+  const int count = 20;
+  const double h = 0.5 * std::sqrt(3.0), shrunk = 0.97, y0 = 0.25;
+  const Rows rows = Rows::between(y0, y0 + (count - 1) * h * shrunk, count);
+  Rows undeformed;
+  undeformed.y0 = y0;
+  undeformed.height = h;
+  undeformed.count = count;
+  std::vector<int> seen(count, 0), seen_undeformed(count, 0);
+  for (int j = 0; j < count; ++j) {
+    const double y = y0 + j * h * shrunk;
+    EXPECT_EQ(rows.of(y), j);
+    ++seen_undeformed[undeformed.of(y)];
+  }
+  EXPECT_TRUE(std::any_of(seen_undeformed.begin(), seen_undeformed.end(),
+                          [](int n) { return n > 1; }));
+  // a ply of one row, or none: one band
+  EXPECT_EQ(Rows::between(1.0, 1.0, 1).count, 1);
+  EXPECT_EQ(Rows::between(1.0, 1.0, 1).of(5.0), 0);
+}
+
+TEST(PlyLoadBins, TheBinOfAPoint)
+{
+  const Bins open = Bins::over(0.0, 10.0, 1.0, false), ring = Bins::over(0.0, 10.0, 1.0, true);
+  EXPECT_EQ(open.of(3.5), 3);
+  EXPECT_EQ(open.of(-0.5), 0);     // beyond the ends: the end bins
+  EXPECT_EQ(open.of(10.5), 9);
+  EXPECT_EQ(ring.of(-0.5), 9);     // wrapped
+  EXPECT_EQ(ring.of(10.5), 0);
 }
