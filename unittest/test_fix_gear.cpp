@@ -13,7 +13,6 @@
 #include <fstream>
 #include <iterator>
 #include <regex>
-#include <sstream>
 #include <vector>
 
 using namespace LAMMPS_NS;
@@ -99,6 +98,18 @@ class FixGearTest : public LammpsTest {
     command("fix int all " + integrator);
   }
 
+  // what LAMMPS logs while it runs `cmd` (written to `file`, which is removed again)
+  std::string logged(const std::string &cmd, const std::string &file)
+  {
+    command("log " + file);
+    command(cmd);
+    command("log none");
+    std::ifstream in(file);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::remove(file.c_str());
+    return text;
+  }
+
   // positions and velocities ordered by atom ID
   std::vector<double> state()
   {
@@ -145,14 +156,9 @@ TEST_F(FixGearTest, RespaIsRefused)
 TEST_F(FixGearTest, WarnsForTwoIntegrators)
 {
   oscillator("", 0.0, 0.01);
-  command("log gear_two_integrators.log");
   command("fix twice all nve");
-  command("run 0");
-  command("log none");
-  std::ifstream in("gear_two_integrators.log");
-  std::stringstream text;
-  text << in.rdbuf();
-  EXPECT_NE(text.str().find("time integrated more than once"), std::string::npos);
+  EXPECT_NE(logged("run 0", "gear_two_integrators.log").find("time integrated more than once"),
+            std::string::npos);
 }
 
 TEST_F(FixGearTest, NonFiniteStateStopsWithAnError)
@@ -327,7 +333,7 @@ TEST_F(FixGearTest, ChangesBetweenRunsReinitialiseTheDerivatives)
 }
 
 // atoms created between runs get derivatives of their own; the others keep theirs (the run
-// continues as if nothing had been created: the new atom is far away and feels no force)
+// continues as if nothing had been created: the new atom is far away, bonded to nothing)
 TEST_F(FixGearTest, CreatedAtomsAloneAreInitialised)
 {
   oscillator("order 4", 0.1, 0.02);
@@ -336,12 +342,7 @@ TEST_F(FixGearTest, CreatedAtomsAloneAreInitialised)
   oscillator("order 4", 0.1, 0.02);
   command("run 100");
   command("create_atoms 1 single 1000 1000 1000");
-  command("log created.log");
-  command("run 100");
-  command("log none");
-  std::ifstream file("created.log");
-  const std::string log((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  std::remove("created.log");
+  const std::string log = logged("run 100", "created.log");
   EXPECT_EQ(x1(), continued);
   EXPECT_EQ(log.find("re-initialised"), std::string::npos) << log;
   // the new atom was integrated from its own force (fix spring/self pulls it towards an anchor
@@ -511,11 +512,7 @@ TEST_F(FixGearTest, TimestepNearTheLatticeLimitIsAWarning)
                        "bond_coeff 2 contact 100 0.4");
     command("fix int all gear");
     command(fmt::format("timestep {:.17g}", fraction * limit));
-    command("log near_limit.log");
-    command("run 0");
-    command("log none");
-    std::ifstream file("near_limit.log");
-    return std::string(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+    return logged("run 0", "near_limit.log");
   };
   const std::string warned = log_of_setup(0.95);
   EXPECT_TRUE(std::regex_search(
