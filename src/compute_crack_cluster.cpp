@@ -253,6 +253,10 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
            : strcmp(arg[iarg], "share") == 0 ? relief.share
                                               : relief.cut) = value;
       iarg += 2;
+    } else if (strcmp(arg[iarg], "through") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute crack/cluster through", error);
+      relief.through = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
+      iarg += 2;
     } else if (strcmp(arg[iarg], "incline") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute crack/cluster incline", error);
       const double degrees = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -435,7 +439,7 @@ bool ComputeCrackCluster::is_keyword(const char *word) const
 {
   for (const char *k : {"matrix", "interface", "top", "bottom", "left", "right", "outside", "join",
                         "span", "thickness", "length", "segmentation", "bin", "relaxed", "share",
-                        "cut", "incline", "delamination"})
+                        "cut", "through", "incline", "delamination"})
     if (strcmp(word, k) == 0) return true;
   return false;
 }

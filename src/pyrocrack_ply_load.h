@@ -189,9 +189,11 @@ struct Stretch {
   bool empty() const { return last < first; }
 };
 
-// The thresholds of relieves(), each 1/2 by default (docs/compute_crack_cluster.rst).
+// The thresholds of relieves(), each 1/2 by default, and whether a crack must open in both
+// halves of the ply's rows along its cut (opens_through; docs/compute_crack_cluster.rst).
 struct Relief {
   double relaxed = 0.5, share = 0.5, cut = 0.5;
+  bool through = true;
 };
 
 inline std::vector<Opening> find_openings(const std::vector<double> &e,
@@ -404,6 +406,35 @@ inline int bins_wide(const Opening &o, const Bins &bins)
   return (o.last - o.first + bins.count) % bins.count + 1;
 }
 
+// Whether an opening is open through the ply along its cut: the span strain summed over its bins
+// and the rows of each half of the ply (first..middle, middle+1..last) is positive in both. A
+// crack through the ply opens in every row; a held or relaxed ply has e <= 0, so a half that
+// shows no opening is not cracked there. Along a cut that crosses a crack over part of the
+// thickness only (a leaning band read by a steeper cut, the arm of a branch beside its trunk),
+// the half crack's opening can take up a relieved ply's shrinkage; it is the same crack as the
+// one the other cut reads, or no through crack at all. One row (no inclined cuts) has no
+// halves: true.
+inline bool opens_through(const Opening &o, const std::vector<double> &strain, const Bins &bins,
+                          int first, int last)
+{
+  if (last <= first) return true;
+  const int middle = (first + last) / 2;
+  double lower = 0.0, upper = 0.0;
+  for (int row = first; row <= last; ++row) {
+    const int aside = row_shift(o.shift, row, first, last);
+    double &half = row <= middle ? lower : upper;
+    for (int k = 0; k < bins_wide(o, bins); ++k) {
+      int at = (o.first + k) % bins.count + aside;
+      if (bins.periodic)
+        at = ((at % bins.count) + bins.count) % bins.count;
+      else if (at < 0 || at >= bins.count)
+        continue;
+      half += strain[(std::size_t) row * bins.count + at];
+    }
+  }
+  return lower > 0.0 && upper > 0.0;
+}
+
 // Whether two cracks are one: their cuts come, in some row, within one bin plus half their
 // widths of each other (their openings touch or overlap there). A crack found along a vertical
 // and an inclined cut, or the two arms of a V or an X, are one crack.
@@ -445,7 +476,8 @@ inline std::vector<Opening> inclined_relief_cracks(const std::vector<double> &st
     const auto e = cut_strain(strain, shrinkage, bins.count, first, last, shift, bins.periodic);
     for (Opening c : relief_cracks(e, shift == 0 ? n : unloaded, bins, thresholds)) {
       c.shift = shift;
-      if (shift == 0 || inside_the_ply(c, shrinkage, bins, first, last))
+      if ((shift == 0 || inside_the_ply(c, shrinkage, bins, first, last)) &&
+          (!thresholds.through || opens_through(c, strain, bins, first, last)))
         candidates.push_back(c);
     }
   }

@@ -265,6 +265,8 @@ TEST_F(ComputeCrackClusterTest, Errors)
                       "relaxed must be in .0, 1., not 1.5");
   EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom cut 0"),
                       "cut must be in .0, 1., not 0");
+  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom through maybe"),
+                      "Expected boolean parameter instead of 'maybe'");
 
   command("compute cc all crack/cluster top top bottom bottom");
   EXPECT_LAMMPS_ERROR(command("run 0 post no"),

@@ -319,6 +319,41 @@ TEST(PlyLoadInclined, AnInclinedCutThatLeavesThePlyReadsItsEnd)
             1u);
 }
 
+TEST(PlyLoadInclined, AnOpeningInOneHalfOfTheRowsIsNotCounted)
+{
+  // a crack leaning through the lower half (rows 0-4, bins 11-15) and on vertically through the
+  // upper half (rows 5-8, bin 15): along the vertical cut at bin 15 it is open in both halves;
+  // along the cut that follows its lower half (shift 8) the upper half reads bins 16-19, relaxed
+  DiagonalCrack crack(20.0);
+  for (int j = 5; j < DiagonalCrack::rows; ++j) {
+    crack.strain[j * DiagonalCrack::nbins + 11 + j] = -1.0;
+    crack.strain[j * DiagonalCrack::nbins + 15] = 20.0;
+  }
+  const Bins bins = Bins::over(0.0, 30.0, 1.0, false);
+  const Opening vertical{15, 15, 0.0, 15.5, 0.0, 0}, along{15, 15, 0.0, 15.5, 0.0, 8};
+  EXPECT_TRUE(opens_through(vertical, crack.strain, bins, 0, 8));
+  EXPECT_FALSE(opens_through(along, crack.strain, bins, 0, 8));
+  EXPECT_TRUE(opens_through(along, crack.strain, bins, 0, 0));    // one row: no halves
+  const DiagonalCrack diagonal(7.5);    // open in both halves along its own cut only
+  EXPECT_TRUE(opens_through(along, diagonal.strain, bins, 0, 8));
+  EXPECT_FALSE(opens_through(vertical, diagonal.strain, bins, 0, 8));
+
+  // a wide-open crack through the lower half only, in a relaxed ply: its opening along the
+  // vertical cut takes up its share (10.7 against 7.25) and the ply beside it is relaxed, so only
+  // the check keeps it out
+  std::vector<double> half(DiagonalCrack::rows * DiagonalCrack::nbins, -1.0);
+  for (int j = 0; j <= 4; ++j) half[j * DiagonalCrack::nbins + 15] = 20.0;
+  const std::vector<double> shrinkage(half.size(), 1.0), n(30, 0.0);
+  Relief loose;
+  loose.through = false;
+  EXPECT_EQ(inclined_relief_cracks(half, shrinkage, n, bins, 0, 8, 0, loose).size(), 1u);
+  EXPECT_TRUE(inclined_relief_cracks(half, shrinkage, n, bins, 0, 8, 0, Relief()).empty());
+  EXPECT_TRUE(inclined_relief_cracks(half, shrinkage, n, bins, 0, 8, 12, Relief()).empty());
+  EXPECT_EQ(inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 12, Relief())
+                .size(),
+            1u);
+}
+
 TEST(PlyLoadRows, RowsFollowTheHeightOfAShrunkPly)
 {
   // 20 rows of a ply whose height has shrunk by 3 % (eps^m = 0.16): each lattice row keeps its

@@ -13,6 +13,10 @@ Per sample and dump step (ten per run):
   their bottom (ply_load.relief_dips; the issue's load-profile cross-check);
 - cuts: `pyrocrack cuts`, crack bands holding at most 25 % of their springs (at four strains;
   the band half-width 0.35 t and the pitch 0.1 t);
+- topology: the through-bands of the bond topology (pyrocrack.analysis.through_bands: least-
+  holding paths across the ply at most 1/2 of the undamaged lattice's, ridges of 4 springs; its
+  band: 1/3 and 2/3, ridges of 2 and 8), and the audit of the count against them: bands no
+  counted crack lies on, counted cracks on no band, bands counted twice;
 - load: the ply's load fraction, and the strain where it falls below 10 % (saturation).
 Onsets (thermo every 100 steps): segmentation, the first crack counted by relief; delamination,
 the first ply thickness of broken springs along one interface (a count of interface springs, not
@@ -32,7 +36,7 @@ import numpy as np
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(TOP / "tools"))
-from pyrocrack.analysis import cuts, ply_load  # noqa: E402
+from pyrocrack.analysis import cuts, ply_load, through_bands  # noqa: E402
 from pyrocrack.analysis.ply import boundary_rows  # noqa: E402
 from pyrocrack.analysis.quasistatic import parse_bond_coeffs  # noqa: E402
 from pyrocrack.io import dump  # noqa: E402
@@ -44,6 +48,7 @@ MS = (2, 4, 10)
 NYS = (10, 20, 30, 40, 60)
 CUT_DUMPS = (2, 3, 5, 10)    # of the ten dumps of a run: eps/eps_c = 1.2, 1.9, 3.1, 6.2
 VARIANTS = [(k, v) for k in ("relaxed", "share", "cut") for v in (0.25, 0.75)]
+TOPOLOGY_VARIANTS = [(1 / 3, 4.0), (2 / 3, 4.0), (0.5, 2.0), (0.5, 8.0)]
 SATURATION_LOAD = 0.1
 SPACING_MM = 8.6e-3
 ROW = math.sqrt(3.0) / 2.0
@@ -111,6 +116,28 @@ def atoms_box(path):
     raise ValueError(f"{path}: no BOX BOUNDS")
 
 
+def topology_measures(seed, step, rows):
+    """The through-bands of the bond topology at a dump step (their number at the default
+    thresholds and the least and most over TOPOLOGY_VARIANTS) and the audit of the compute's
+    counted cracks (the profile block `rows`) against them."""
+    atoms = dump.snapshot_at(seed / "dump.pyrolysis.atoms", step)
+    bonds = dump.snapshot_at(seed / "dump.pyrolysis.bonds", step)
+    a = columns("atoms", atoms, ["id", "x", "y"])
+    b = columns("bonds", bonds, ["batom1", "batom2", "btype"])
+    ids = a["id"].astype(int)
+    positions = np.full((ids.max() + 1, 2), np.nan)
+    positions[ids] = np.column_stack([a["x"], a["y"]])
+    pairs = np.column_stack([b["batom1"], b["batom2"]]).astype(int)
+    profile = through_bands.holding(positions, pairs, b["btype"].astype(int))
+    bands = through_bands.bands_in(profile)
+    variants = [len(through_bands.bands_in(profile, f, p).groups) for f, p in TOPOLOGY_VARIANTS]
+    counted = [(lo, hi) for lo, hi, _, _ in ply_load.crack_runs(rows)]
+    missed, alone, twice = through_bands.audit(bands.x, bands.groups, counted,
+                                               profile.edges[1] - profile.edges[0])
+    return {"bands": len(bands.groups), "low": min(variants), "high": max(variants),
+            "missed": len(missed), "alone": len(alone), "twice": len(twice)}
+
+
 def first_strain(strain, values, threshold):
     hit = np.flatnonzero(np.asarray(values) >= threshold)
     return float(strain[hit[0]]) if len(hit) else math.nan
@@ -129,7 +156,8 @@ def sample_measures(seed, nx, ny, with_cuts=True):
         return float(np.interp(step, steps, record[column]))
 
     out = {k: [] for k in ("step", "strain", "relief", "rule", "dips", "load", "relieved",
-                           "wide", "low", "high", "vertical", "incline30", "cuts")}
+                           "wide", "low", "high", "vertical", "incline30", "cuts", "topology",
+                           "topology_low", "topology_high", "missed", "alone", "twice")}
     out["disagree"] = []
     out["name"] = seed.name
     every = list(profile)[1] if len(profile) > 1 else 1
@@ -162,6 +190,12 @@ def sample_measures(seed, nx, ny, with_cuts=True):
                                                 pitch=max(1.0, round(0.1 * t)))
             cut = len(cuts.crack_bands(xs, holding, 0.25)) * per
         out["cuts"].append(cut)
+        topology = topology_measures(seed, step, rows)
+        out["topology"].append(topology["bands"] * per)
+        out["topology_low"].append(topology["low"] * per)
+        out["topology_high"].append(topology["high"] * per)
+        for key in ("missed", "alone", "twice"):
+            out[key].append(topology[key])
     strain = np.asarray(record["eps/eps_c"])
     load = np.asarray(record["load"])
     below = np.flatnonzero(load <= SATURATION_LOAD)
@@ -198,7 +232,8 @@ def ensemble(folder, nx, ny, with_cuts=True):
     result = {"seeds": len(samples), "strain": samples[0]["strain"][:size]}
     result["disagree"] = {s["name"]: s["disagree"] for s in samples if s["disagree"]}
     for key in ("relief", "rule", "dips", "load", "relieved", "wide", "low", "high", "vertical",
-                "incline30", "cuts"):
+                "incline30", "cuts", "topology", "topology_low", "topology_high", "missed",
+                "alone", "twice"):
         stats = [mean_and_error([s[key][k] for s in samples]) for k in range(size)]
         result[key] = [m for m, _ in stats]
         result[key + "_error"] = [e for _, e in stats]

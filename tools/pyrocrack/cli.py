@@ -115,10 +115,11 @@ def cmd_snapshot(args):
         types = lattice.bond_types(args.matrix, args.interface)
         step, counts, figure = snapshot.render_cracks(args.dump, args.cracks, args.bonds,
                                                       args.step, args.strips, args.profile,
-                                                      args.log, types)
+                                                      args.log, types, args.through)
     else:
-        if args.bonds or args.profile or args.matrix or args.interface:
-            raise InputError("--bonds, --profile, --matrix and --interface go with --cracks")
+        if args.bonds or args.profile or args.matrix or args.interface or args.through:
+            raise InputError("--bonds, --profile, --through, --matrix and --interface go with "
+                             "--cracks")
         step, figure = snapshot.render(args.dump, args.color, args.step, args.log, args.strips)
     figure.savefig(args.png, dpi=200)
     print(f"wrote {args.png} (step {step})")
@@ -323,6 +324,9 @@ def build_parser():
                       "stacked strips (default: more than one for long plies)")
     snap.add_argument("--profile", help="with --cracks: the deck's profile file "
                       "(profile.pyrolysis): mark the segmentation cracks by relief")
+    snap.add_argument("--through", action="store_true", help="with --cracks: draw the "
+                      "through-bands of the bond topology (the least number of intact springs "
+                      "a path across the ply crosses: a rule-free cross-check of the count)")
     snap.add_argument("--log", help="the deck's log or a sample folder, for eps/eps_c in the "
                       "title (default: the logs in the atom dump's folder)")
     add_type_options(snap, "with --cracks: ")

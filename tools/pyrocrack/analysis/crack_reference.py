@@ -52,7 +52,8 @@ def read_dump_atoms(path):
 def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_length,
             outside=None, periodic=None, thickness=None, length=None, join="triangle",
             span="inside", laws=None, eps=0.0, segmentation="relief", bin=None, relaxed=0.5,
-            share=0.5, cut=0.5, box=None, incline=60.0, delamination=0.5, stretch=0.0):
+            share=0.5, cut=0.5, box=None, incline=60.0, delamination=0.5, stretch=0.0,
+            through=True):
     """All outputs of compute crack/cluster for one configuration.
 
     atoms {id: (type, x, y)}; bonds [(type, a, b)]; ply: the compute group's atom IDs; sides
@@ -64,8 +65,8 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     laws {type: quasistatic.Spring or Contact} and the matrix strain eps give the profile along
     x (tools/pyrocrack/analysis/ply_load.py) with bins about `bin` wide (default the largest r0 of the
     spring types) over the box's x bounds `box` (xlo, xhi; `periodic` when x is periodic), and
-    from it the segmentation by relief (relaxed, share, cut; inclined cuts up to `incline`
-    degrees from the vertical) and the delaminations beside its cracks (at least `delamination`
+    from it the segmentation by relief (relaxed, share, cut, through; inclined cuts up to
+    `incline` degrees from the vertical) and the delaminations beside its cracks (at least `delamination`
     ply thicknesses long); `stretch` is the bars' x-strain (the compute's keyword); `segmentation`
     (relief or cluster, the compute's keyword) picks which count is "nseg".
     Returns {"vector": {name: value}, "local": rows sorted by atom IDs, "peratom": {id: crack},
@@ -180,7 +181,7 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     else:
         array, relief_x, relieved, geometry = ply_profile(
             atoms, bonds, ply, matrix, matrix_broken, laws, eps, bin, relaxed, share, cut,
-            periodic, box, incline, sides, stretch)
+            periodic, box, incline, sides, stretch, through)
         delaminated = {side: interface_delaminations(atoms, bonds, sides, side, interface,
                                                      interface_broken, geometry, delamination * t)
                        for side in ("top", "bottom")}
@@ -239,7 +240,7 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
 
 
 def ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws, eps, width, relaxed, share, cut,
-                periodic, box, incline=60.0, sides=None, stretch=0.0):
+                periodic, box, incline=60.0, sides=None, stretch=0.0, through=True):
     """Rows (x, load fraction, load, strain over free shrinkage, crack number, incline, undamaged
     load) of the compute's bins, the positions of the cracks by relief, how many bins are
     relieved, and the geometry of the bins, rows and cracks (for the delaminations)."""
@@ -290,7 +291,8 @@ def ply_profile(atoms, bonds, ply, matrix, matrix_broken, laws, eps, width, rela
         shifts = ply_load.max_shift(math.radians(incline), first, last, rows[1], width)
         cracks = ply_load.inclined_relief_cracks(row_strain, row_shrinkage, np.nan_to_num(load),
                                                  lo, width, first, last, shifts, relaxed, share,
-                                                 cut, periodic=bool(periodic))
+                                                 cut, periodic=bool(periodic),
+                                                 through=through)
         geometry.update(cracks=cracks, first=first, last=last)
         height = (last - first) * rows[1]
         for number, (a, b, x, shift) in enumerate(cracks, start=1):

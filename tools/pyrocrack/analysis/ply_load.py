@@ -19,7 +19,8 @@ takes up at least `share` of half of their two contractions.
 A crack that crosses the ply at an angle spreads its opening over the bins it crosses, where
 the other rows have relaxed: each row's strain is kept (row_sums), and the rule is applied along
 inclined cuts too (cut_strain: row j read row_shift bins aside) up to an angle from the vertical;
-a crack found along several cuts is one crack (same_crack, inclined_relief_cracks).
+a crack found along several cuts is one crack (same_crack, inclined_relief_cracks), and one
+counts only where it opens in both halves of the rows along its cut (opens_through).
 
 The dips of the load (relief_dips) are the cross-check of the issue that asked for this count:
 a dip whose load recovers on both sides to at least 1/relief times its bottom (scipy's peak
@@ -165,8 +166,30 @@ def same_crack(a, b, width, nbins, first, last, period_length=None):
     return bool(np.any(np.abs(d) <= reach))
 
 
+def opens_through(c, strain, first, last, periodic=False):
+    """Whether crack c = (first bin, last bin, x, shift) is open in both halves of the ply's
+    rows along its cut: the span strain summed over each half's rows and the opening's bins is
+    positive (pyrocrack_ply_load.h, opens_through). One row has no halves: true."""
+    if last <= first:
+        return True
+    nbins = strain.shape[1]
+    bins = np.arange(c[0], c[1] + 1) if c[0] <= c[1] else np.r_[c[0]:nbins, 0:c[1] + 1]
+    middle = (first + last) // 2
+    halves = []
+    for rows in (range(first, middle + 1), range(middle + 1, last + 1)):
+        total = 0.0
+        for row in rows:
+            at = bins + int(row_shift(c[3], row, first, last))
+            if periodic:
+                at %= nbins
+            at = at[(at >= 0) & (at < nbins)]
+            total += strain[row, at].sum()
+        halves.append(total > 0.0)
+    return all(halves)
+
+
 def inclined_relief_cracks(strain, shrinkage, load, lo_edge, width, first, last, shifts,
-                           relaxed=0.5, share=0.5, cut=0.5, periodic=False):
+                           relaxed=0.5, share=0.5, cut=0.5, periodic=False, through=True):
     """The counted cracks (first bin, last bin, x, shift) along vertical cuts (with the load's
     cut criterion) and inclined ones (the strain alone), taken vertical first, then by growing
     inclination (the lower shift first, along x within a family), a crack already taken along
@@ -206,7 +229,8 @@ def inclined_relief_cracks(strain, shrinkage, load, lo_edge, width, first, last,
     for shift in range(-shifts, shifts + 1):
         e = cut_strain(strain, shrinkage, first, last, shift, periodic)
         candidates += [c for c in found(e, load if shift == 0 else np.zeros(nbins), shift)
-                       if shift == 0 or inside_the_ply(c)]
+                       if (shift == 0 or inside_the_ply(c))
+                       and (not through or opens_through(c, strain, first, last, periodic))]
     candidates.sort(key=lambda c: (abs(c[3]), c[3], c[2]))
     cracks = []
     for c in candidates:
@@ -360,6 +384,30 @@ def relief_cracks(e, width, relaxed=0.5, share=0.5, periodic=False, load=None, c
     counted = beside & takes_share & (relieved | cut_through)
     ranges = [((a + shift) % len(e), (b - 1 + shift) % len(e)) for a, b in zip(starts, ends)]
     return ranges, opening, counted
+
+
+def crack_runs(rows):
+    """(x from, x to, x per unit height, crack number) of each run of bins of one counted crack
+    in a block of the compute's profile (column 5: its number, or a flag in a file of 5
+    columns; column 6: the incline of the cut it was counted along), widened to whole bins; x
+    from and to are at the ply's mid-height. A crack across the ends of a periodic ply is two
+    runs of one number."""
+    width = rows[1, 0] - rows[0, 0] if len(rows) > 1 else 1.0
+    number = rows[:, 4]
+    if rows.shape[1] == 5:    # flags: each run is a crack
+        number = np.cumsum(np.diff(np.concatenate([[0.0], number > 0]).astype(int)) == 1) * (
+            number > 0)
+    slope = rows[:, 5] if rows.shape[1] > 5 else np.zeros(len(rows))
+    runs, start = [], None
+    for b in range(len(rows) + 1):
+        here = number[b] if b < len(rows) else 0.0
+        if start is not None and here != number[start]:
+            runs.append((rows[start, 0] - 0.5 * width, rows[b - 1, 0] + 0.5 * width,
+                         float(slope[start]), int(number[start])))
+            start = None
+        if start is None and here > 0:
+            start = b
+    return runs
 
 
 def read_profile(path):

@@ -8,6 +8,7 @@ import pathlib
 import numpy as np
 
 from .. import InputError
+from ..analysis import through_bands
 from ..analysis.ply import boundary_rows, intact_matrix, ply_atoms
 from ..io import dump, logfile
 from ..io.dump import columns
@@ -78,36 +79,20 @@ def strip_count(width, height):
 
 # the segmentation cracks by relief (compute crack/cluster's count), from the profile file
 RELIEF = ("red", "segmentation cracks by relief (the count): {cracks}")
+# the through-bands of the bond topology alone (analysis.through_bands), the count's cross-check
+THROUGH = ("black", "through-bands of the topology (least-holding paths, rule-free): {minima} "
+           "in {bands} band{s}")
 
 
 def relief_bands(profile_path, step):
-    """(x from, x to, x per unit height, crack number) of each run of bins of one segmentation
-    crack by relief at `step` in the deck's profile file (column 5: its number, or a flag in a
-    file of 5 columns; column 6: the incline of the cut it was counted along), widened to whole
-    bins; x from and to are at the ply's mid-height. A crack across the ends of a periodic ply
-    is two runs of one number."""
+    """The runs of bins of the segmentation cracks by relief at `step` in the deck's profile
+    file (analysis.ply_load.crack_runs)."""
     from ..analysis import ply_load
     profiles = ply_load.read_profile(profile_path)
     if step not in profiles:
         raise InputError(f"{profile_path}: no profile at step {step} (has "
                          f"{', '.join(map(str, list(profiles)[:12]))})")
-    rows = profiles[step]
-    width = rows[1, 0] - rows[0, 0] if len(rows) > 1 else 1.0
-    number = rows[:, 4]
-    if rows.shape[1] == 5:    # flags: each run is a crack
-        number = np.cumsum(np.diff(np.concatenate([[0.0], number > 0]).astype(int)) == 1) * (
-            number > 0)
-    slope = rows[:, 5] if rows.shape[1] > 5 else np.zeros(len(rows))
-    bands, start = [], None
-    for b in range(len(rows) + 1):
-        here = number[b] if b < len(rows) else 0.0
-        if start is not None and here != number[start]:
-            bands.append((rows[start, 0] - 0.5 * width, rows[b - 1, 0] + 0.5 * width,
-                          float(slope[start]), int(number[start])))
-            start = None
-        if start is None and here > 0:
-            start = b
-    return bands
+    return ply_load.crack_runs(profiles[step])
 
 
 def strain_at(log, step):
@@ -259,12 +244,14 @@ def render(atom_dump, color="", step=None, log=None, strips=None):
 
 
 def render_cracks(atom_dump, crack_dump, bond_dump, step=None, strips=None, profile=None,
-                  log=None, types=FLAGSHIP):
+                  log=None, types=FLAGSHIP, through=False):
     """Figure of the broken springs of one timestep drawn as crack segments over faint fibres,
     and with the deck's profile file the segmentation cracks by relief as red bands across the
-    ply; the title gives eps/eps_c when `log` (or the dump's folder) has it. types: the deck's
-    lattice.BondTypes. Returns the timestep, {kind: (springs, cracks)} (and "relief":
-    (0, cracks) with a profile) and the Figure."""
+    ply; with `through` the through-bands of the bond topology (analysis.through_bands) as
+    their least-holding paths, marked under the ply; the title gives eps/eps_c when `log` (or
+    the dump's folder) has it. types: the deck's lattice.BondTypes. Returns the timestep,
+    {kind: (springs, cracks)} (and "relief": (0, cracks) with a profile, "through": (minima,
+    bands) with `through`) and the Figure."""
     from matplotlib.collections import LineCollection
     from matplotlib.lines import Line2D
 
@@ -283,6 +270,11 @@ def render_cracks(atom_dump, crack_dump, bond_dump, step=None, strips=None, prof
     segments = {k: crack_segments(positions, pairs, spacing / math.sqrt(3.0))
                 for k, (pairs, _) in found.items()}
     bands = relief_bands(profile, timestep) if profile else []
+    if through:
+        bond = columns(bond_dump, bond_snapshot, ["batom1", "batom2", "btype"])
+        found_bands = through_bands.find(
+            positions, np.column_stack([bond["batom1"], bond["batom2"]]).astype(int),
+            bond["btype"].astype(int), types)
     fibre, beam = ply[ids], ~ply[ids]
 
     xlo, xhi = atom["x"].min() - spacing, atom["x"].max() + spacing
@@ -301,6 +293,12 @@ def render_cracks(atom_dump, crack_dump, bond_dump, step=None, strips=None, prof
             axes.fill(xs, ys, color=RELIEF[0], alpha=0.18, lw=0)
             axes.plot([0.5 * (a + b) + slope * (ply_y.max() - middle)],
                       [ply_y.max() + 0.6 * spacing], marker="v", color=RELIEF[0], ms=5)
+        if through:
+            for path, x in zip(found_bands.paths, found_bands.x):
+                axes.plot(path[:, 0], path[:, 1], color=THROUGH[0], lw=0.6 * line_width,
+                          alpha=0.6)
+                axes.plot([x], [ply_y.min() - 0.6 * spacing], marker="^", color=THROUGH[0],
+                          ms=4)
         axes.scatter(atom["x"][fibre], atom["y"][fibre], s=dot_size, c="0.82", linewidths=0)
         axes.scatter(atom["x"][beam], atom["y"][beam], s=dot_size, c="0.45", linewidths=0)
         for kind, (colour, _) in KINDS.items():
@@ -314,6 +312,12 @@ def render_cracks(atom_dump, crack_dump, bond_dump, step=None, strips=None, prof
         counts["relief"] = (0, cracks)
         handles.insert(0, Line2D([], [], color=RELIEF[0], marker="v", linewidth=6, alpha=0.4,
                                  label=RELIEF[1].format(cracks=cracks)))
+    if through:
+        minima, groups = len(found_bands.x), len(found_bands.groups)
+        counts["through"] = (minima, groups)
+        handles.insert(0, Line2D([], [], color=THROUGH[0], marker="^", linewidth=0.8,
+                                 label=THROUGH[1].format(minima=minima, bands=groups,
+                                                         s="" if groups == 1 else "s")))
     handles += [Line2D([], [], color=c, marker="o", linestyle="", label=text)
                 for c, text in (("0.82", "fibres of the ply"), ("0.45", "rigid beams"))]
     head_texts(figure, height, f"Broken springs at {when(timestep, log, atom_dump)} (mean intact "
