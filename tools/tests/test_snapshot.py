@@ -253,8 +253,8 @@ def test_flagship_deck_counts_agree_with_its_thermo(lmp, tmp_path):
     minima, bands = through["through"]
     assert 0 < bands <= minima    # the m = 10 ply cracks through
     key = [t.get_text() for t in figure.legends[0].get_texts()]
-    assert snapshot.THROUGH[1].format(minima=minima, bands=bands, s="" if bands == 1 else "s") \
-        in key
+    assert snapshot.THROUGH[1].format(bands=bands) in key
+    assert snapshot.BRANCH.format(branches=minima - bands) in key
     assert counts["segmentation"][1] == thermo["Nseg_rule"][at]
     assert counts["segmentation"][1] + counts["other"][1] == thermo["cracks"][at]
     assert counts["segmentation"][0] + counts["other"][0] == thermo["broken"][at] > 0

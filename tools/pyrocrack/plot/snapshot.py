@@ -80,8 +80,9 @@ def strip_count(width, height):
 # the segmentation cracks by relief (compute crack/cluster's count), from the profile file
 RELIEF = ("red", "segmentation cracks by relief (the count): {cracks}")
 # the through-bands of the bond topology alone (analysis.through_bands), the count's cross-check
-THROUGH = ("black", "through-bands of the topology (least-holding paths, rule-free): {minima} "
-           "in {bands} band{s}")
+THROUGH = ("black", "through-bands of the bond topology (least-holding paths, rule-free): "
+           "{bands}")
+BRANCH = "their branches (paths that meet a band's): {branches}"
 
 
 def relief_bands(profile_path, step):
@@ -275,6 +276,9 @@ def render_cracks(atom_dump, crack_dump, bond_dump, step=None, strips=None, prof
         found_bands = through_bands.find(
             positions, np.column_stack([bond["batom1"], bond["batom2"]]).astype(int),
             bond["btype"].astype(int), types)
+        # each band's least-holding minimum filled, its branches hollow
+        heads = {min(g, key=lambda k: found_bands.holding[found_bands.bins[k]])
+                 for g in found_bands.groups}
     fibre, beam = ply[ids], ~ply[ids]
 
     xlo, xhi = atom["x"].min() - spacing, atom["x"].max() + spacing
@@ -294,11 +298,12 @@ def render_cracks(atom_dump, crack_dump, bond_dump, step=None, strips=None, prof
             axes.plot([0.5 * (a + b) + slope * (ply_y.max() - middle)],
                       [ply_y.max() + 0.6 * spacing], marker="v", color=RELIEF[0], ms=5)
         if through:
-            for path, x in zip(found_bands.paths, found_bands.x):
+            for path in found_bands.paths:
                 axes.plot(path[:, 0], path[:, 1], color=THROUGH[0], lw=0.6 * line_width,
                           alpha=0.6)
+            for k, x in enumerate(found_bands.x):
                 axes.plot([x], [ply_y.min() - 0.6 * spacing], marker="^", color=THROUGH[0],
-                          ms=4)
+                          ms=4, mfc=THROUGH[0] if k in heads else "white")
         axes.scatter(atom["x"][fibre], atom["y"][fibre], s=dot_size, c="0.82", linewidths=0)
         axes.scatter(atom["x"][beam], atom["y"][beam], s=dot_size, c="0.45", linewidths=0)
         for kind, (colour, _) in KINDS.items():
@@ -315,9 +320,10 @@ def render_cracks(atom_dump, crack_dump, bond_dump, step=None, strips=None, prof
     if through:
         minima, groups = len(found_bands.x), len(found_bands.groups)
         counts["through"] = (minima, groups)
-        handles.insert(0, Line2D([], [], color=THROUGH[0], marker="^", linewidth=0.8,
-                                 label=THROUGH[1].format(minima=minima, bands=groups,
-                                                         s="" if groups == 1 else "s")))
+        handles[:0] = [Line2D([], [], color=THROUGH[0], marker="^", linewidth=0.8,
+                              label=THROUGH[1].format(bands=groups)),
+                       Line2D([], [], color=THROUGH[0], marker="^", mfc="white", linestyle="",
+                              label=BRANCH.format(branches=minima - groups))]
     handles += [Line2D([], [], color=c, marker="o", linestyle="", label=text)
                 for c, text in (("0.82", "fibres of the ply"), ("0.45", "rigid beams"))]
     head_texts(figure, height, f"Broken springs at {when(timestep, log, atom_dump)} (mean intact "
