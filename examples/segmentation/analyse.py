@@ -24,6 +24,7 @@ yet a delamination beside a crack: docs/results.md). The MMD's initiation of bot
 `pyrocrack mmd` (the paper's laminate, equal plies, rows mapped to mm with s = 8.6 um).
 
 Usage: /usr/bin/python3 examples/segmentation/analyse.py [runs] [--figures docs/figures]
+       [--plot-only]
 """
 import argparse
 import json
@@ -295,6 +296,12 @@ def plot_measures(results, path):
                           label="pyrocrack cuts: bands holding ≤ 25 % of their springs")
             axes.plot(x, res["rule"], color="0.45", lw=1.2,
                       label="the paper's cluster rule (span reach join rhombus)")
+            if "topology" in res:
+                axes.fill_between(x, res["topology_low"], res["topology_high"], color="k",
+                                  alpha=0.08, lw=0)
+                axes.plot(x, res["topology"], color="k", lw=1.2, marker=".",
+                          label="through-bands of the bond topology (rule-free); band: "
+                                "1/3-2/3 of the undamaged, ridges 2-8 springs")
             axes.axhline(0.68, color="k", ls="--", lw=0.8)
             if r == len(MS) - 1:
                 axes.set_xlabel("ε^m / ε_c")
@@ -377,7 +384,14 @@ def main():
     parser.add_argument("--nx", type=int, default=800)
     parser.add_argument("--no-cuts", action="store_true", help="skip pyrocrack cuts (slow)")
     parser.add_argument("--jobs", type=int, default=2, help="ensembles analysed at once")
+    parser.add_argument("--plot-only", action="store_true",
+                        help="redraw the figures from results.json, analyse nothing")
     args = parser.parse_args()
+    figures = pathlib.Path(args.figures)
+    saved = pathlib.Path(__file__).parent / "results.json"
+    if args.plot_only:
+        plot(json.loads(saved.read_text()), figures)
+        return
     runs = pathlib.Path(args.runs)
     jobs = [(runs / f"m{m}-ny{ny}", args.nx, ny, not args.no_cuts)
             for m in MS for ny in NYS if (runs / f"m{m}-ny{ny}").is_dir()]
@@ -397,8 +411,11 @@ def main():
               f"{s:.2f} ± {e:.2f} with {res['at_saturation'][0]:.3f}; onsets "
               f"segmentation {res['onset_segmentation'][0]:.2f}, delamination "
               f"{res['onset_delamination'][0]:.2f}", flush=True)
-    (pathlib.Path(__file__).parent / "results.json").write_text(json.dumps(results, indent=1))
-    figures = pathlib.Path(args.figures)
+    saved.write_text(json.dumps(results, indent=1))
+    plot(results, figures)
+
+
+def plot(results, figures):
     plot_measures(results, figures / "segmentation-measures.png")
     plot_load(results, figures / "segmentation-load.png")
     plot_onsets(results, figures / "segmentation-onset.png")
