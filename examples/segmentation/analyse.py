@@ -102,11 +102,13 @@ class DumpProfile:
         self.load = np.where(cover.sum(axis=0) > 0, load, 0.0)
 
     def count(self, relaxed=0.5, share=0.5, cut=0.5, incline=60.0):
+        """The count with these thresholds; with incline 0, as the compute's incline 0, the
+        rows are not kept and the halves not looked at (keyword through)."""
         shifts = ply_load.max_shift(math.radians(incline), self.first, self.last, self.rows[1],
                                     self.width)
         return len(ply_load.inclined_relief_cracks(self.strain, self.shrinkage, self.load, self.lo,
                                                    self.width, self.first, self.last, shifts,
-                                                   relaxed, share, cut))
+                                                   relaxed, share, cut, through=incline > 0))
 
 
 def atoms_box(path):
