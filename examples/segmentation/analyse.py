@@ -41,7 +41,6 @@ from pyrocrack.analysis import cuts, ply_load, through_bands  # noqa: E402
 from pyrocrack.analysis.ply import boundary_rows  # noqa: E402
 from pyrocrack.analysis.quasistatic import parse_bond_coeffs  # noqa: E402
 from pyrocrack.io import dump  # noqa: E402
-from pyrocrack.io.dump import columns  # noqa: E402
 from pyrocrack.runs import sample  # noqa: E402
 from pyrocrack.theory import mmd  # noqa: E402
 
@@ -70,15 +69,8 @@ class DumpProfile:
     thresholds, inclination and bin width."""
 
     def __init__(self, seed, step, eps, laws, width=1.0):
-        atoms = dump.snapshot_at(seed / "dump.pyrolysis.atoms", step)
-        bonds = dump.snapshot_at(seed / "dump.pyrolysis.bonds", step)
-        a = columns("atoms", atoms, ["id", "x", "y"])
-        b = columns("bonds", bonds, ["batom1", "batom2", "btype"])
-        ids = a["id"].astype(int)
-        positions = np.full((ids.max() + 1, 2), np.nan)
-        positions[ids] = np.column_stack([a["x"], a["y"]])
-        pairs = np.column_stack([b["batom1"], b["batom2"]]).astype(int)
-        types = b["btype"].astype(int)
+        _, positions, pairs, types = dump.lattice_at(seed / "dump.pyrolysis.atoms",
+                                                     seed / "dump.pyrolysis.bonds", step)
         lo, hi = [float(v) for v in atoms_box(seed / "dump.pyrolysis.atoms")]
         count = max(1, math.floor((hi - lo) / width + 0.5))
         self.lo, self.width = lo, (hi - lo) / count
@@ -123,15 +115,9 @@ def topology_measures(seed, step, rows):
     """The through-bands of the bond topology at a dump step (their number at the default
     thresholds and the least and most over TOPOLOGY_VARIANTS) and the audit of the compute's
     counted cracks (the profile block `rows`) against them."""
-    atoms = dump.snapshot_at(seed / "dump.pyrolysis.atoms", step)
-    bonds = dump.snapshot_at(seed / "dump.pyrolysis.bonds", step)
-    a = columns("atoms", atoms, ["id", "x", "y"])
-    b = columns("bonds", bonds, ["batom1", "batom2", "btype"])
-    ids = a["id"].astype(int)
-    positions = np.full((ids.max() + 1, 2), np.nan)
-    positions[ids] = np.column_stack([a["x"], a["y"]])
-    pairs = np.column_stack([b["batom1"], b["batom2"]]).astype(int)
-    profile = through_bands.holding(positions, pairs, b["btype"].astype(int))
+    _, positions, pairs, kind = dump.lattice_at(seed / "dump.pyrolysis.atoms",
+                                                seed / "dump.pyrolysis.bonds", step)
+    profile = through_bands.holding(positions, pairs, kind)
     bands = through_bands.bands_in(profile)
     variants = [len(through_bands.bands_in(profile, f, p).groups) for f, p in TOPOLOGY_VARIANTS]
     counted = [(lo, hi) for lo, hi, _, _ in ply_load.crack_runs(rows)]

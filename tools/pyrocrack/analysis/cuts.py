@@ -17,7 +17,6 @@ from scipy.sparse.csgraph import maximum_flow
 
 from .. import InputError
 from ..io import dump
-from ..io.dump import columns
 from ..io.lattice import FLAGSHIP
 from .ply import boundary_rows, intact_matrix, ply_atoms
 
@@ -74,15 +73,8 @@ def analyse(atom_dump, bond_dump, step=None, half_width=None, pitch=None, types=
     """The timestep, the positions, the holding springs as a fraction of those of the same
     lattice with no spring broken, and the ply's thickness and length, for one snapshot.
     types: the deck's lattice.BondTypes."""
-    atoms = dump.snapshot_at(atom_dump, step)
-    bonds = dump.snapshot_at(bond_dump, atoms[0])
-    atom = columns(atom_dump, atoms, ["id", "x", "y"])
-    bond = columns(bond_dump, bonds, ["batom1", "batom2", "btype"])
-    ids = atom["id"].astype(int)
-    positions = np.full((ids.max() + 1, 2), np.nan)
-    positions[ids] = np.column_stack([atom["x"], atom["y"]])
-    pairs = np.column_stack([bond["batom1"], bond["batom2"]]).astype(int)
-    ply = ply_atoms(len(positions), pairs, bond["btype"], types)
+    timestep, positions, pairs, kind = dump.lattice_at(atom_dump, bond_dump, step)
+    ply = ply_atoms(len(positions), pairs, kind, types)
     if not ply.any():
         raise InputError(f"{bond_dump}: no matrix springs (btype "
                          f"{' '.join(map(str, types.matrix_all))}; other types: --matrix)")
@@ -96,7 +88,7 @@ def analyse(atom_dump, bond_dump, step=None, half_width=None, pitch=None, types=
         raise InputError(f"the half width must be above 0, not {half_width:g}")
     # from half a pitch inside the ends, so that each cut has fibres on both sides
     xs = np.arange(px.min() + half_width + 0.5 * pitch, px.max() - half_width, pitch)
-    profile, _ = holding_profile(positions, pairs, bond["btype"], xs, half_width, types)
-    reference, _ = holding_profile(positions, pairs, types.intact_of(bond["btype"]), xs,
+    profile, _ = holding_profile(positions, pairs, kind, xs, half_width, types)
+    reference, _ = holding_profile(positions, pairs, types.intact_of(kind), xs,
                                    half_width, types)
-    return atoms[0], xs, profile / reference, thickness, px.max() - px.min()
+    return timestep, xs, profile / reference, thickness, px.max() - px.min()

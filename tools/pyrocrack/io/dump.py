@@ -89,3 +89,18 @@ def columns(path, snapshot, names):
         raise InputError(f"{path}: no column {', '.join(missing)}{atoms} (have: "
                          f"{' '.join(have) or 'none'})")
     return {n: data[:, have.index(n)] for n in names}
+
+
+def lattice_at(atom_dump, bond_dump, step=None):
+    """One timestep of an atom dump (id x y; default its last) and the bond dump (batom1 batom2
+    btype) at the same step: the timestep, the positions indexed by atom ID (NaN for IDs not in
+    the dump), the bonds' atom pairs and their types."""
+    atoms = snapshot_at(atom_dump, step)
+    bonds = snapshot_at(bond_dump, atoms[0])
+    atom = columns(atom_dump, atoms, ["id", "x", "y"])
+    bond = columns(bond_dump, bonds, ["batom1", "batom2", "btype"])
+    ids = atom["id"].astype(int)
+    positions = np.full((ids.max() + 1, 2), np.nan)
+    positions[ids] = np.column_stack([atom["x"], atom["y"]])
+    pairs = np.column_stack([bond["batom1"], bond["batom2"]]).astype(int)
+    return atoms[0], positions, pairs, bond["btype"].astype(int)
