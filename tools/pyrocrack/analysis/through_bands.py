@@ -77,27 +77,29 @@ def mean_spacing(positions, pairs, kind, types=FLAGSHIP):
                                 axis=1).mean())
 
 
-def holding_profile(positions, pairs, kind, edges, types=FLAGSHIP):
-    """The least number of intact matrix springs a path from the interior's top edge to its
-    bottom edge crosses through the mid-height triangles in each bin of `edges` (x; inf in a bin
-    with none), and the state path_of draws the least-holding paths from."""
+def interior_springs(positions, pairs, kind, types=FLAGSHIP):
+    """The matrix springs (intact and broken) between atoms of the ply's interior (its top and
+    bottom rows left out), whether each is intact, the interior's atoms and the mean spacing."""
     ply = ply_atoms(len(positions), pairs, kind, types)
-    matrix = np.isin(kind, types.matrix_all)
-    intact = np.isin(kind, types.matrix_intact)
     spacing = mean_spacing(positions, pairs, kind, types)
     rows, _, _ = boundary_rows(positions, pairs, kind, ply, spacing, types)
     interior = ply & ~rows
-    inside = matrix & interior[pairs[:, 0]] & interior[pairs[:, 1]]
-    springs, holds = pairs[inside], intact[inside]
+    inside = (np.isin(kind, types.matrix_all) & interior[pairs[:, 0]] &
+              interior[pairs[:, 1]])
+    return pairs[inside], np.isin(kind, types.matrix_intact)[inside], interior, spacing
+
+
+def dual_graph(positions, springs, holds, spacing):
+    """The graph of the interior's triangles, two more nodes for its top and bottom edges (the
+    springs of one triangle that lie along a row, with the triangle below them or above), and an
+    edge across each spring costing 1 if it is intact: (graph, triangles, top, bottom)."""
     faces = triangles(springs)
     key = {tuple(p): h for p, h in zip(np.sort(springs, axis=1).tolist(), holds)}
     (shared, t1, t2), (single, t0) = dual_edges(faces)
     cost = np.array([1.0 if key[tuple(p)] else BROKEN_COST for p in shared.tolist()])
     edge_cost = np.array([1.0 if key[tuple(p)] else BROKEN_COST for p in single.tolist()])
-    # the interior's top and bottom edges: the springs of one triangle that lie along a row,
-    # with the triangle below them (top) or above (bottom); the ends' springs are diagonal
     ends = positions[single]
-    along_row = np.abs(ends[:, 1, 1] - ends[:, 0, 1]) < 0.25 * spacing
+    along_row = np.abs(ends[:, 1, 1] - ends[:, 0, 1]) < 0.25 * spacing    # the ends: diagonal
     below = positions[faces[t0]].mean(axis=1)[:, 1] < ends[:, :, 1].mean(axis=1)
     at_top, at_bottom = along_row & below, along_row & ~below
     n = len(faces)
@@ -108,7 +110,15 @@ def holding_profile(positions, pairs, kind, edges, types=FLAGSHIP):
                            t0[at_bottom], np.full(at_bottom.sum(), bottom)])
     weight = np.concatenate([cost, cost, edge_cost[at_top], edge_cost[at_top],
                              edge_cost[at_bottom], edge_cost[at_bottom]])
-    graph = csr_matrix((weight, (tail, head)), shape=(n + 2, n + 2))
+    return csr_matrix((weight, (tail, head)), shape=(n + 2, n + 2)), faces, top, bottom
+
+
+def holding_profile(positions, pairs, kind, edges, types=FLAGSHIP):
+    """The least number of intact matrix springs a path from the interior's top edge to its
+    bottom edge crosses through the mid-height triangles in each bin of `edges` (x; inf in a bin
+    with none), and the state path_of draws the least-holding paths from."""
+    springs, holds, interior, spacing = interior_springs(positions, pairs, kind, types)
+    graph, faces, top, bottom = dual_graph(positions, springs, holds, spacing)
     dist, previous = dijkstra(graph, indices=[top, bottom], return_predecessors=True)
     centre = positions[faces].mean(axis=1)
     y_interior = positions[interior, 1]
