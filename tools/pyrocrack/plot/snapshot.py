@@ -264,15 +264,15 @@ def render_cracks(atom_dump, crack_dump, bond_dump, step=None, strips=None, prof
     ids = atom["id"].astype(int)
     positions = np.full((ids.max() + 1, 2), np.nan)
     positions[ids] = np.column_stack([atom["x"], atom["y"]])
+    bond = columns(bond_dump, bond_snapshot, ["batom1", "batom2", "btype"])
     found, spacing, ply = broken_springs(
         positions,
         columns(crack_dump, crack_snapshot, ["atom1", "atom2", "crack", "segmentation"]),
-        columns(bond_dump, bond_snapshot, ["batom1", "batom2", "btype"]), types)
+        bond, types)
     segments = {k: crack_segments(positions, pairs, spacing / math.sqrt(3.0))
                 for k, (pairs, _) in found.items()}
     bands = relief_bands(profile, timestep) if profile else []
     if through:
-        bond = columns(bond_dump, bond_snapshot, ["batom1", "batom2", "btype"])
         found_bands = through_bands.find(
             positions, np.column_stack([bond["batom1"], bond["batom2"]]).astype(int),
             bond["btype"].astype(int), types)
