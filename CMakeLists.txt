@@ -71,6 +71,17 @@ message(STATUS "LAMMPS ${LAMMPS_VERSION_STRING}: source ${LAMMPS_SOURCE_DIR}, bu
 
 find_package(MPI REQUIRED COMPONENTS C CXX)
 
+# CHOLMOD (SuiteSparse, Debian's libsuitesparse-dev): the sparse Cholesky factor with rank-one
+# downdates of run_style quasistatic
+find_path(CHOLMOD_INCLUDE_DIR suitesparse/cholmod.h)
+find_library(CHOLMOD_LIBRARY cholmod)
+if(NOT CHOLMOD_INCLUDE_DIR OR NOT CHOLMOD_LIBRARY)
+  message(FATAL_ERROR "CHOLMOD not found: install libsuitesparse-dev (cmake/install-deps.sh does)")
+endif()
+add_library(cholmod INTERFACE IMPORTED GLOBAL)
+set_target_properties(cholmod PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${CHOLMOD_INCLUDE_DIR}
+  INTERFACE_LINK_LIBRARIES ${CHOLMOD_LIBRARY})
+
 # The LAMMPS library as built. Its integer sizes (cmake/build-lammps.sh: LAMMPS_SIZES=smallbig)
 # are a separate definition so that a test can build a deliberately mismatched plugin.
 set(LAMMPS_SIZES_DEFINITION LAMMPS_SMALLBIG)
@@ -144,7 +155,10 @@ else()
     src/pyrocrack_styles.cpp
     src/bond_spring_weibull.cpp
     src/fix_gear.cpp
-    src/compute_crack_cluster.cpp)
+    src/compute_crack_cluster.cpp
+    src/quasistatic.cpp
+    src/pyrocrack_cholmod.cpp)
+  target_link_libraries(pyrocrackstyles PRIVATE cholmod)
   pyrocrack_module(pyrocrackplugin SOURCES src/pyrocrackplugin.cpp)
   add_dependencies(pyrocrackplugin pyrocrackstyles)
   set(PYROCRACK_PLUGIN_DIR ${CMAKE_BINARY_DIR}/lib)

@@ -607,6 +607,25 @@ double BondSpringWeibull::tension(int type, double r) const
   return pyrocrack::contact_tension(kc[type], r, contact_d[type]);
 }
 
+pyrocrack::BondLaw BondSpringWeibull::law(int type) const
+{
+  pyrocrack::BondLaw law;
+  law.spring = law_of[type] == SPRING;
+  if (law.spring) {
+    law.k = k[type];
+    law.f0 = f0[type];
+    law.m = weibull_m[type];
+    law.r0 = r0[type];
+    law.rcore = rcore[type];
+    law.eps = eps[type];
+    law.broken = broken_type[type];
+  } else {
+    law.kc = kc[type];
+    law.d = contact_d[type];
+  }
+  return law;
+}
+
 double BondSpringWeibull::force_scale() const
 {
   double scale = 0.0;

@@ -34,6 +34,8 @@ BondStyle(spring/weibull,BondSpringWeibull);
 
 #include "bond.h"
 
+#include "pyrocrack_weibull.h"
+
 #include <cstdint>
 
 namespace LAMMPS_NS {
@@ -79,6 +81,10 @@ class BondSpringWeibull : public Bond {
   double tension(int type, double r) const;
   // the largest force scale k r0 (kc d) of any type: what one bond's force stays well below
   double force_scale() const;
+  // the whole law of a bond type, for solvers that evaluate it themselves (run_style quasistatic)
+  pyrocrack::BondLaw law(int type) const;
+  // the seed of the thresholds
+  std::uint64_t threshold_seed() const { return seed; }
 
  protected:
   std::uint64_t seed;

@@ -82,6 +82,20 @@ constexpr double contact_tension(double kc, double r, double d)
   return r < d ? -kc * (d - r) : 0.0;
 }
 
+// One bond type's law as bond_coeff gave it: a spring (k, F0, m, r0, rcore, its broken type and
+// its current matrix strain eps) or a contact (kc, d). What other parts of the package (run_style
+// quasistatic) read of the bond style, so that they evaluate the same functions as its kernel.
+struct BondLaw {
+  bool spring = false;
+  double k = 0.0, f0 = 0.0, m = 0.0, r0 = 0.0, rcore = 0.0, eps = 0.0;
+  int broken = 0;
+  double kc = 0.0, d = 0.0;
+
+  double rest_length_at(double strain) const { return pyrocrack::rest_length(r0, rcore, strain); }
+  // d l0 / d eps: the matrix part shrinks
+  double rest_length_rate() const { return -(r0 - rcore); }
+};
+
 }    // namespace pyrocrack
 
 #endif
