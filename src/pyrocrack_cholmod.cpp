@@ -115,7 +115,7 @@ void CholmodFactorisation::solve(const std::vector<double> &rhs, std::vector<dou
   out.assign(x, x + m.n);
 }
 
-bool CholmodFactorisation::downdate(int count, const int *rows, const double *values)
+bool CholmodFactorisation::modify(bool update, int count, const int *rows, const double *values)
 {
   Impl &m = *impl;
   std::vector<std::pair<int, double>> entries;
@@ -130,7 +130,7 @@ bool CholmodFactorisation::downdate(int count, const int *rows, const double *va
     i[k] = entries[k].first;
     x[k] = entries[k].second;
   }
-  const int ok = cholmod_updown(0, m.column, m.factor, &m.common);
+  const int ok = cholmod_updown(update ? 1 : 0, m.column, m.factor, &m.common);
   if (!ok || m.common.status != CHOLMOD_OK) return false;
   // a downdate that leaves a non-positive pivot is not a factor of a positive definite matrix
   const int *lp = static_cast<const int *>(m.factor->p);

@@ -39,7 +39,7 @@ class CholmodFactorisation : public Factorisation {
   void analyse(int n, const std::vector<int> &colptr, const std::vector<int> &rowind) override;
   bool factorise(const std::vector<double> &values) override;
   void solve(const std::vector<double> &rhs, std::vector<double> &x) override;
-  bool downdate(int count, const int *rows, const double *values) override;
+  bool modify(bool update, int count, const int *rows, const double *values) override;
   double factor_entries() const override;
   double memory_bytes() const override;
 

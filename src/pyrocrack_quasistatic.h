@@ -64,8 +64,8 @@ class Factorisation {
   // false when the matrix is not positive definite
   virtual bool factorise(const std::vector<double> &values) = 0;
   virtual void solve(const std::vector<double> &rhs, std::vector<double> &x) = 0;
-  // takes c c^T out of the factor, c given by its nonzeros; false when that fails
-  virtual bool downdate(int count, const int *rows, const double *values) = 0;
+  // adds (update) or takes out c c^T, c given by its nonzeros; false when that fails
+  virtual bool modify(bool update, int count, const int *rows, const double *values) = 0;
   virtual double factor_entries() const = 0;
   virtual double memory_bytes() const = 0;
 };
@@ -73,10 +73,11 @@ class Factorisation {
 // The lattice as the solver sees it. Per atom two coordinates, each following an unknown (dof
 // >= 0; atoms of a rigid bar share one) or prescribed (-1: held, or the stretch's x).
 struct Scene {
-  std::vector<double> x;          // 2 per atom: current positions
+  std::vector<double> x;          // 2 per atom: the reference positions (the run's start)
   std::vector<int> dof;           // 2 per atom
   std::vector<char> stretched;    // per atom: its prescribed x is xref (1 + stretch)
   std::vector<double> xref;       // per atom: x at zero stretch (stretched atoms)
+  double stretch_ref = 0.0;       // the stretch at the reference positions
   int ndof = 0;
   std::vector<int> a, b;              // the bond's atoms
   std::vector<int> spring_type;       // the spring type it is or broke from
@@ -187,6 +188,7 @@ class Solver {
     axial.resize(nb);
     active.assign(nb, 0);
     factored_axial.assign(nb, 0.0);
+    factored_geometric.assign(nb, 0.0);
     factored_nx.assign(nb, 0.0);
     factored_ny.assign(nb, 0.0);
     double stiffest = 0.0;
@@ -196,11 +198,20 @@ class Solver {
     }
     force_tol = tol.force * stiffest;
     regularisation = tol.regularisation * stiffest;
+    u.assign(s.x.size(), 0.0);
+    base.resize(2 * nb);
+    for (std::size_t k = 0; k < nb; ++k) {
+      base[2 * k] = s.x[2 * s.b[k]] - s.x[2 * s.a[k]];
+      base[2 * k + 1] = s.x[2 * s.b[k] + 1] - s.x[2 * s.a[k] + 1];
+    }
     pattern = build_pattern(s);
+    pack();
     factor.analyse(pattern.n, pattern.colptr, pattern.rowind);
   }
 
   const Scene &scene() const { return s; }
+  // coordinate c (2 i + 0 or 1) of atom i now
+  double position(std::size_t c) const { return s.x[c] + u[c]; }
   const std::vector<Break> &breaks() const { return record; }
   const Counters &counters() const { return count; }
   double load_parameter() const { return t; }
@@ -259,16 +270,19 @@ class Solver {
   Segment segment;
   double t = 0.0;
   double force_tol = 0.0, regularisation = 0.0;
+  std::vector<double> u;       // 2 per atom: displacement from the reference positions
+  std::vector<double> base;    // 2 per bond: its vector at the reference positions
   std::vector<double> nx, ny, len, tension, axial;
   std::vector<char> active;
   std::vector<double> residual;
   bool have_factor = false;
-  std::vector<double> factored_axial, factored_nx, factored_ny;
+  std::vector<double> factored_axial, factored_geometric, factored_nx, factored_ny;
+  bool exact_hessian = true;
   std::vector<double> values, rhs, dq;
   // the tangent of the last strain-rate solve: t, positions, d positions / dt
   bool tangent_valid = false;
   double tangent_t = 0.0;
-  std::vector<double> tangent_x, tangent_rate;
+  std::vector<double> tangent_u, tangent_rate;
   std::vector<Break> record;
   long order_offset = 0, avalanche_count = 0;
   Counters count;
@@ -283,36 +297,72 @@ class Solver {
     const double stretch = segment.stretch(at);
     const std::size_t natoms = s.stretched.size();
     for (std::size_t i = 0; i < natoms; ++i)
-      if (s.stretched[i] && s.dof[2 * i] < 0) s.x[2 * i] = s.xref[i] * (1.0 + stretch);
+      if (s.stretched[i] && s.dof[2 * i] < 0) u[2 * i] = s.xref[i] * (stretch - s.stretch_ref);
+  }
+
+  // per bond what the force loop reads, packed (its atoms' unknowns, spring and contact laws)
+  struct Packed {
+    int dof[4];
+    int type;
+    double k, kc, d;
+  };
+  std::vector<Packed> packed;
+  std::vector<double> rest_of_type;
+
+  void pack()
+  {
+    const std::size_t nb = s.a.size();
+    packed.resize(nb);
+    for (std::size_t k = 0; k < nb; ++k) {
+      Packed &p = packed[k];
+      p.dof[0] = s.dof[2 * s.a[k]];
+      p.dof[1] = s.dof[2 * s.a[k] + 1];
+      p.dof[2] = s.dof[2 * s.b[k]];
+      p.dof[3] = s.dof[2 * s.b[k] + 1];
+      p.type = s.spring_type[k];
+      p.k = law(k).k;
+      p.kc = contact_law(k).kc;
+      p.d = contact_law(k).d;
+    }
   }
 
   void evaluate()
   {
     const std::size_t nb = s.a.size();
     residual.assign(s.ndof, 0.0);
+    rest_of_type.resize(s.laws.size());
+    for (std::size_t type = 0; type < s.laws.size(); ++type)
+      rest_of_type[type] =
+          s.laws[type].spring ? s.laws[type].rest_length_at(segment.eps((int) type, t)) : 0.0;
+    double *f = residual.data();
+    const double *uu = u.data();
     for (std::size_t k = 0; k < nb; ++k) {
+      const Packed &p = packed[k];
       const int ia = s.a[k], ib = s.b[k];
-      const double dx = s.x[2 * ib] - s.x[2 * ia], dy = s.x[2 * ib + 1] - s.x[2 * ia + 1];
+      // the displacements are small numbers: the residual can reach 1e-13 k r0 where the
+      // positions' own round-off (1e-16 of the ply's length) could not
+      const double dx = base[2 * k] + uu[2 * ib] - uu[2 * ia];
+      const double dy = base[2 * k + 1] + uu[2 * ib + 1] - uu[2 * ia + 1];
       const double r = std::sqrt(dx * dx + dy * dy);
       len[k] = r;
       nx[k] = dx / r;
       ny[k] = dy / r;
-      const BondLaw &spring = law(k);
+      double tk;
       if (s.intact[k]) {
-        tension[k] = spring_tension(spring.k, r, spring.rest_length_at(segment.eps(s.spring_type[k], t)));
-        axial[k] = spring.k;
+        tk = spring_tension(p.k, r, rest_of_type[p.type]);
+        axial[k] = p.k;
         active[k] = 0;
       } else {
-        const BondLaw &contact = contact_law(k);
-        tension[k] = contact_tension(contact.kc, r, contact.d);
-        active[k] = r < contact.d;
-        axial[k] = active[k] ? contact.kc : 0.0;
+        tk = contact_tension(p.kc, r, p.d);
+        active[k] = r < p.d;
+        axial[k] = active[k] ? p.kc : 0.0;
       }
-      const double fx = tension[k] * nx[k], fy = tension[k] * ny[k];
-      add(residual, s.dof[2 * ia], fx);
-      add(residual, s.dof[2 * ia + 1], fy);
-      add(residual, s.dof[2 * ib], -fx);
-      add(residual, s.dof[2 * ib + 1], -fy);
+      tension[k] = tk;
+      const double fx = tk * nx[k], fy = tk * ny[k];
+      if (p.dof[0] >= 0) f[p.dof[0]] += fx;
+      if (p.dof[1] >= 0) f[p.dof[1]] += fy;
+      if (p.dof[2] >= 0) f[p.dof[2]] -= fx;
+      if (p.dof[3] >= 0) f[p.dof[3]] -= fy;
     }
   }
 
@@ -329,15 +379,27 @@ class Solver {
 
   // --- the linear algebra --------------------------------------------------------------------
 
-  // the Hessian with the geometric stiffness of springs in tension only: positive definite by
-  // construction; Newton's residual is exact, so this changes the rate, not the equilibrium
+  // the Hessian, exact; where that is not positive definite (a compressed spring's negative
+  // geometric stiffness wins), with the geometric stiffness of springs in tension only, which
+  // is by construction. Newton's residual is exact: this changes the rate, not the equilibrium
   void refactor()
+  {
+    if (!assemble_and_factorise(exact_hessian)) {
+      exact_hessian = false;
+      if (!assemble_and_factorise(false))
+        throw std::runtime_error("the stiffness matrix is not positive definite");
+    }
+    ++count.factorisations;
+    have_factor = true;
+  }
+
+  bool assemble_and_factorise(bool exact)
   {
     values.assign(pattern.rowind.size(), 0.0);
     const std::size_t nb = s.a.size();
     for (std::size_t k = 0; k < nb; ++k) {
       const double n[2] = {nx[k], ny[k]};
-      const double geometric = std::max(tension[k], 0.0) / len[k];
+      const double geometric = (exact ? tension[k] : std::max(tension[k], 0.0)) / len[k];
       double block[2][2];
       for (int u = 0; u < 2; ++u)
         for (int v = 0; v < 2; ++v)
@@ -348,14 +410,12 @@ class Solver {
           if (slot[4 * u + v] >= 0)
             values[slot[4 * u + v]] += ((u < 2) == (v < 2) ? 1.0 : -1.0) * block[u % 2][v % 2];
       factored_axial[k] = axial[k];
+      factored_geometric[k] = geometric;
       factored_nx[k] = nx[k];
       factored_ny[k] = ny[k];
     }
     for (int i = 0; i < pattern.n; ++i) values[pattern.diagonal[i]] += regularisation;
-    if (!factor.factorise(values))
-      throw std::runtime_error("the stiffness matrix is not positive definite");
-    ++count.factorisations;
-    have_factor = true;
+    return factor.factorise(values);
   }
 
   void solve(const std::vector<double> &b, std::vector<double> &x)
@@ -365,14 +425,24 @@ class Solver {
     ++count.solves;
   }
 
-  // a broken spring's axial stiffness, as it was factorised, out of the factor
+  // a broken spring's stiffness as it was factorised (its axial part along n and its geometric
+  // part across, m) out of the factor: two rank-one modifications
   void take_out(std::size_t k)
   {
     s.intact[k] = 0;
-    if (!have_factor || factored_axial[k] == 0.0) return;
-    const double root = std::sqrt(factored_axial[k]);
-    const double c[4] = {root * factored_nx[k], root * factored_ny[k], -root * factored_nx[k],
-                         -root * factored_ny[k]};
+    if (!have_factor) return;
+    const double n[2] = {factored_nx[k], factored_ny[k]}, m[2] = {-factored_ny[k], factored_nx[k]};
+    if (factored_axial[k] != 0.0) remove_block(k, factored_axial[k], n);
+    if (have_factor && factored_geometric[k] != 0.0) remove_block(k, factored_geometric[k], m);
+    factored_axial[k] = factored_geometric[k] = 0.0;
+    if (have_factor) ++count.downdates;
+  }
+
+  // the factor less coefficient v v^T, v = (e, -e) on the bond's two atoms
+  void remove_block(std::size_t k, double coefficient, const double e[2])
+  {
+    const double root = std::sqrt(std::fabs(coefficient));
+    const double c[4] = {root * e[0], root * e[1], -root * e[0], -root * e[1]};
     const int d[4] = {s.dof[2 * s.a[k]], s.dof[2 * s.a[k] + 1], s.dof[2 * s.b[k]],
                       s.dof[2 * s.b[k] + 1]};
     int rows[4];
@@ -389,19 +459,17 @@ class Solver {
         vals[count_nz++] = c[u];
       }
     }
-    factored_axial[k] = 0.0;
     if (count_nz == 0) return;
-    if (factor.downdate(count_nz, rows, vals)) ++count.downdates;
-    else have_factor = false;
+    if (!factor.modify(coefficient < 0.0, count_nz, rows, vals)) have_factor = false;
   }
 
   // --- equilibrium -----------------------------------------------------------------------------
 
   void move(const std::vector<double> &step)
   {
-    const std::size_t ncoord = s.x.size();
+    const std::size_t ncoord = u.size();
     for (std::size_t c = 0; c < ncoord; ++c)
-      if (s.dof[c] >= 0) s.x[c] += step[s.dof[c]];
+      if (s.dof[c] >= 0) u[c] += step[s.dof[c]];
   }
 
   void relax(double at)
@@ -503,8 +571,8 @@ class Solver {
     event.tension = tension[k];
     event.load = load;
     event.energy = 0.5 * tension[k] * tension[k] / law(k).k;
-    event.xmid = 0.5 * (s.x[2 * s.a[k]] + s.x[2 * s.b[k]]);
-    event.ymid = 0.5 * (s.x[2 * s.a[k] + 1] + s.x[2 * s.b[k] + 1]);
+    event.xmid = 0.5 * (position(2 * s.a[k]) + position(2 * s.b[k]));
+    event.ymid = 0.5 * (position(2 * s.a[k] + 1) + position(2 * s.b[k] + 1));
     record.push_back(event);
   }
 
@@ -516,9 +584,9 @@ class Solver {
   {
     strain_forces(rhs);
     solve(rhs, dq);
-    const std::size_t ncoord = s.x.size();
+    const std::size_t ncoord = u.size();
     tangent_t = t;
-    tangent_x = s.x;
+    tangent_u = u;
     tangent_rate.assign(ncoord, 0.0);
     const double stretch_rate = segment.stretch_rate();
     for (std::size_t c = 0; c < ncoord; ++c) {
@@ -543,9 +611,9 @@ class Solver {
   void predict(double at)
   {
     if (!tangent_valid) return;
-    const std::size_t ncoord = s.x.size();
+    const std::size_t ncoord = u.size();
     for (std::size_t c = 0; c < ncoord; ++c)
-      s.x[c] = tangent_x[c] + tangent_rate[c] * (at - tangent_t);
+      u[c] = tangent_u[c] + tangent_rate[c] * (at - tangent_t);
   }
 
   bool contacts_switched(const std::vector<char> &before) const

@@ -347,6 +347,7 @@ void Quasistatic::build_scene()
       if (!stretch_name.empty()) {
         scene.stretched[i] = 1;
         scene.xref[i] = atom->x[i][0] / (1.0 + stretch_now);
+        scene.stretch_ref = stretch_now;
       }
     }
   }
@@ -459,8 +460,8 @@ void Quasistatic::write_back()
   for (std::size_t n = 0; n < atom_tag.size(); ++n) {
     const int i = atom->map(atom_tag[n]);
     if (i < 0 || i >= atom->nlocal) error->one(FLERR, "run_style quasistatic: atom {} lost", atom_tag[n]);
-    x[i][0] = scene.x[2 * n];
-    x[i][1] = scene.x[2 * n + 1];
+    x[i][0] = solver->position(2 * n);
+    x[i][1] = solver->position(2 * n + 1);
     v[i][0] = v[i][1] = v[i][2] = 0.0;
   }
   for (std::size_t k = 0; k < scene.a.size(); ++k) {
