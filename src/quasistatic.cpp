@@ -526,7 +526,7 @@ void Quasistatic::open_breaks()
       double step;
       words >> o >> step;
       double skip;
-      for (int c = 0; c < 3; ++c) words >> skip;
+      for (int c = 0; c < 2; ++c) words >> skip;    // eps, stretch
       words >> a;
       if (!words) error->one(FLERR, "run_style quasistatic: cannot read {}: {}", breaks_path, line);
       if (step > (double) update->ntimestep) break;
