@@ -35,6 +35,8 @@
 #include "pyrocrack_weibull.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -119,6 +121,8 @@ struct Break {
 
 struct Counters {
   long factorisations = 0, solves = 0, downdates = 0, newton = 0, tries = 0;
+  // wall seconds in the factorisations, the solves and the downdates
+  double factorise_seconds = 0.0, solve_seconds = 0.0, downdate_seconds = 0.0;
 };
 
 // Sparse pattern of the upper triangle of the Hessian, and where each bond's 4 x 4 block lands
@@ -287,6 +291,12 @@ class Solver {
   long order_offset = 0, avalanche_count = 0;
   Counters count;
 
+  using Clock = std::chrono::steady_clock;
+  static double seconds_since(Clock::time_point start)
+  {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+  }
+
   const BondLaw &law(std::size_t k) const { return s.laws[s.spring_type[k]]; }
   const BondLaw &contact_law(std::size_t k) const { return s.laws[law(k).broken]; }
 
@@ -384,11 +394,13 @@ class Solver {
   // is by construction. Newton's residual is exact: this changes the rate, not the equilibrium
   void refactor()
   {
+    const Clock::time_point start = Clock::now();
     if (!assemble_and_factorise(exact_hessian)) {
       exact_hessian = false;
       if (!assemble_and_factorise(false))
         throw std::runtime_error("the stiffness matrix is not positive definite");
     }
+    count.factorise_seconds += seconds_since(start);
     ++count.factorisations;
     have_factor = true;
   }
@@ -421,7 +433,9 @@ class Solver {
   void solve(const std::vector<double> &b, std::vector<double> &x)
   {
     if (!have_factor) refactor();
+    const Clock::time_point start = Clock::now();
     factor.solve(b, x);
+    count.solve_seconds += seconds_since(start);
     ++count.solves;
   }
 
@@ -431,11 +445,13 @@ class Solver {
   {
     s.intact[k] = 0;
     if (!have_factor) return;
+    const Clock::time_point start = Clock::now();
     const double n[2] = {factored_nx[k], factored_ny[k]}, m[2] = {-factored_ny[k], factored_nx[k]};
     if (factored_axial[k] != 0.0) remove_block(k, factored_axial[k], n);
     if (have_factor && factored_geometric[k] != 0.0) remove_block(k, factored_geometric[k], m);
     factored_axial[k] = factored_geometric[k] = 0.0;
     if (have_factor) ++count.downdates;
+    count.downdate_seconds += seconds_since(start);
   }
 
   // the factor less coefficient v v^T, v = (e, -e) on the bond's two atoms

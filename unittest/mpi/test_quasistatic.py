@@ -255,7 +255,7 @@ def test_the_deck_refuses_a_strain_that_does_not_grow(tmp_path):
     proc = subprocess.run([LMP, "-in", str(DECK), "-var", "nx", "10", "-var", "ny", "4", "-var",
                            "eps_max", "0", "-var", "integrator", "quasistatic", "-log", "none"],
                           cwd=tmp_path, capture_output=True, text=True, timeout=120)
-    check(proc.returncode != 0 and "eps_max must be > 0" in proc.stdout, proc.stdout[-300:])
+    check(proc.returncode != 0 and "eps_max must be > 0 for integrator quasistatic" in proc.stdout, proc.stdout[-300:])
 
 
 def test_two_ranks_are_an_error_naming_the_alternatives(tmp_path):
