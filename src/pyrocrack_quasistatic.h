@@ -251,6 +251,7 @@ class Solver {
     segment = at;
     relax(at.t0);
     run_avalanche();
+    relax(t);
   }
 
   // load through the segment to its end t1, breaking every spring on the way
@@ -264,6 +265,7 @@ class Solver {
       if (t >= segment.t1) break;
       raise_strain(segment.t1);
     }
+    relax(t);    // an avalanche's last state may be settled only as far as its decision needed
   }
 
  private:
@@ -488,7 +490,14 @@ class Solver {
       if (s.dof[c] >= 0) u[c] += step[s.dof[c]];
   }
 
-  void relax(double at)
+  // Newton's method with a kept factorisation (modified Newton: it is refactorised when it stops
+  // contracting the residual by tol.contraction per solve) to a residual force below force_tol.
+  // `settle_decision`: stop earlier once no intact spring can be within reach of its threshold:
+  // after an avalanche's break the next decision is only whether another spring breaks, and
+  // the strain search that follows relaxes every state it tries to the full tolerance. With the
+  // contraction at most 1/4, the displacement still to come is below a third of the last step,
+  // so a spring's tension is within 2 k |last step| of its converged value
+  void relax(double at, bool settle_decision = false)
   {
     t = at;
     place_prescribed(at);
@@ -503,10 +512,25 @@ class Solver {
       const double previous = size;
       size = residual_norm();
       if (size > tol.contraction * previous) have_factor = false;
+      else if (settle_decision && clear_of_thresholds(dq)) return;
     }
     throw std::runtime_error("no equilibrium at step " + number(at) + " after " +
                              std::to_string(tol.max_newton) + " Newton iterations (residual force " +
                              number(size) + ")");
+  }
+
+  // every intact spring below (1 - tol.load) of its threshold even with its tension off by twice
+  // the stiffness times the largest component of the last Newton step
+  bool clear_of_thresholds(const std::vector<double> &last_step) const
+  {
+    double largest = 0.0;
+    for (double d : last_step) largest = std::max(largest, std::fabs(d));
+    for (std::size_t k = 0; k < s.a.size(); ++k) {
+      if (!s.intact[k] || !std::isfinite(s.threshold[k])) continue;
+      const double margin = 2.0 * 2.0 * packed[k].k * largest;
+      if (tension[k] + margin >= (1.0 - tol.load) * s.threshold[k]) return false;
+    }
+    return true;
   }
 
   static std::string number(double value)
@@ -570,7 +594,7 @@ class Solver {
       record_break(worst, peak);
       take_out(worst);
       tangent_valid = false;
-      relax(t);
+      relax(t, true);
       ++broken;
     }
   }
