@@ -90,7 +90,9 @@ if [ -n "$package_src" ]; then
   src="$cache/src/$(basename "$plain")-PYROCRACK-$(echo "$plain" | sha256sum | cut -c1-8)"
   mkdir -p "$cache/src"
   make_package_tree "$plain" "$src"
-  options+=(-D PKG_PYROCRACK=on)
+  # run_style quasistatic's CHOLMOD (libsuitesparse-dev): its header is on the system's include
+  # path (suitesparse/cholmod.h), its library goes on LAMMPS's link lines
+  options+=(-D PKG_PYROCRACK=on -D "CMAKE_SHARED_LINKER_FLAGS=-lcholmod" -D "CMAKE_EXE_LINKER_FLAGS=-lcholmod")
 fi
 
 version=$(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$src/src/version.h" | tr -d ' ')

@@ -279,6 +279,7 @@ class Solver {
   std::vector<double> u;       // 2 per atom: displacement from the reference positions
   std::vector<double> base;    // 2 per bond: its vector at the reference positions
   std::vector<double> nx, ny, len, tension, axial;
+  std::vector<double> previous_tension;    // before the last Newton step
   std::vector<char> active;
   std::vector<double> residual;
   bool have_factor = false;
@@ -490,14 +491,14 @@ class Solver {
       if (s.dof[c] >= 0) u[c] += step[s.dof[c]];
   }
 
+  // what a relaxation must settle: the full equilibrium, or (after an avalanche's break, in a
+  // strain search's try that is not its last) only the decision the state is for
+  enum class Settle { full, avalanche, search };
+
   // Newton's method with a kept factorisation (modified Newton: it is refactorised when it stops
-  // contracting the residual by tol.contraction per solve) to a residual force below force_tol.
-  // `settle_decision`: stop earlier once no intact spring can be within reach of its threshold:
-  // after an avalanche's break the next decision is only whether another spring breaks, and
-  // the strain search that follows relaxes every state it tries to the full tolerance. With the
-  // contraction at most 1/4, the displacement still to come is below a third of the last step,
-  // so a spring's tension is within 2 k |last step| of its converged value
-  void relax(double at, bool settle_decision = false)
+  // contracting the residual by tol.contraction per solve) to a residual force below force_tol,
+  // or, short of it, until the decision `settle` names is certain (decided())
+  void relax(double at, Settle settle = Settle::full)
   {
     t = at;
     place_prescribed(at);
@@ -505,6 +506,7 @@ class Solver {
     double size = residual_norm();
     for (int iteration = 0; iteration < tol.max_newton; ++iteration) {
       if (size <= force_tol) return;
+      if (settle != Settle::full) previous_tension = tension;
       solve(residual, dq);
       move(dq);
       ++count.newton;
@@ -512,25 +514,47 @@ class Solver {
       const double previous = size;
       size = residual_norm();
       if (size > tol.contraction * previous) have_factor = false;
-      else if (settle_decision && clear_of_thresholds(dq)) return;
+      else if (settle != Settle::full && largest(dq) <= settled_step && decided(settle)) return;
     }
     throw std::runtime_error("no equilibrium at step " + number(at) + " after " +
                              std::to_string(tol.max_newton) + " Newton iterations (residual force " +
                              number(size) + ")");
   }
 
-  // every intact spring below (1 - tol.load) of its threshold even with its tension off by twice
-  // the stiffness times the largest component of the last Newton step
-  bool clear_of_thresholds(const std::vector<double> &last_step) const
+  static double largest(const std::vector<double> &v)
   {
-    double largest = 0.0;
-    for (double d : last_step) largest = std::max(largest, std::fabs(d));
+    double size = 0.0;
+    for (double x : v) size = std::max(size, std::fabs(x));
+    return size;
+  }
+  // a state is settled short of the full tolerance only once its last step moved no unknown by
+  // more than this (in the lattice's length unit): a fragment that nothing but a contact or the
+  // regularisation holds answers a residual with a large step, and must not be left with one
+  static constexpr double settled_step = 1e-8;
+
+  // Whether the state's decision is certain although it is not settled to the full tolerance:
+  // with the residual contracting at least fourfold per step, what is still to come of a
+  // spring's tension is below a third of its change in the last step, taken whole as the
+  // bound. Avalanche: every intact spring below (1 - tol) of its threshold. Search: that, or
+  // some spring above (1 + tol) of it (an overshoot); a spring that may lie within the band
+  // (the crossing itself) or a contact that may be at its switch needs the full equilibrium
+  bool decided(Settle settle) const
+  {
+    bool over = false;
     for (std::size_t k = 0; k < s.a.size(); ++k) {
-      if (!s.intact[k] || !std::isfinite(s.threshold[k])) continue;
-      const double margin = 2.0 * 2.0 * packed[k].k * largest;
-      if (tension[k] + margin >= (1.0 - tol.load) * s.threshold[k]) return false;
+      const double change = std::fabs(tension[k] - previous_tension[k]);
+      if (!s.intact[k]) {
+        if (std::fabs(len[k] - contact_law(k).d) <= 1e-6 * contact_law(k).d) return false;
+        continue;
+      }
+      if (!std::isfinite(s.threshold[k])) continue;
+      const double below = (1.0 - tol.load) * s.threshold[k];
+      if (tension[k] + change < below) continue;
+      if (settle == Settle::avalanche) return false;
+      if (tension[k] - change > (1.0 + tol.load) * s.threshold[k]) over = true;
+      else return false;
     }
-    return true;
+    return settle == Settle::search || !over;
   }
 
   static std::string number(double value)
@@ -594,7 +618,7 @@ class Solver {
       record_break(worst, peak);
       take_out(worst);
       tangent_valid = false;
-      relax(t, true);
+      relax(t, Settle::avalanche);
       ++broken;
     }
   }
@@ -682,7 +706,8 @@ class Solver {
       else if (!(low < target && target <= high) || (bracketed && target == high))
         target = 0.5 * (low + high);
       predict(target);
-      relax(target);
+      // the try that closes a bracket ends the search where the avalanche decides: settled fully
+      relax(target, bracketed && target == high ? Settle::full : Settle::search);
       ++count.tries;
       if (target == high && bracketed) return;
       const double peak = largest_load();

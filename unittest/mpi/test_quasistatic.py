@@ -224,6 +224,79 @@ def test_the_fibre_bundle_breaks_as_its_closed_form_says(tmp_path):
     check([int(b["avalanche"]) for b in breaks] == [a for _, _, a in expected], "in its avalanches")
 
 
+CONTACT_BUNDLE = """
+units lj
+dimension 2
+atom_style bond
+boundary f f p
+read_data bundle.data
+bond_style spring/weibull seed 3
+bond_coeff 1 spring 100.0 0.5 4 1.0 0.5 broken 2
+bond_coeff 2 contact 100.0 0.5
+bond_coeff 3 spring {kl} 1e9 4 1.0 0.5 broken 4
+bond_coeff 4 contact {kl} 0.5
+bond_coeff 5 spring 100.0 1e9 4 1.0 0.5 broken 6
+bond_coeff 6 contact {kc} {d}
+comm_modify cutoff 3.0
+group top type 2
+group nothing empty
+variable eps equal {eps_max}*step/{steps}
+fix load all adapt 1 bond spring/weibull eps 1 v_eps bond spring/weibull eps 3 v_eps reset no
+compute bonds all property/local batom1 batom2 btype
+compute springs all bond/local b1
+dump thresholds all local {steps} thresholds.dump c_bonds[1] c_bonds[2] c_bonds[3] c_springs
+dump_modify thresholds format float %.17g
+run_style quasistatic free nothing bar top breaks breaks.bundle
+thermo {steps}
+run {steps}
+"""
+
+
+def contact_bundle_data(n):
+    """The bundle with a broken spring (a contact, type 6) between the bars beside it."""
+    text = bundle_data(n + 1)
+    lines = text.splitlines()
+    lines[lines.index("4 bond types")] = "6 bond types"
+    # the last fibre becomes the contact
+    fibre = [i for i, line in enumerate(lines) if line.startswith(f"{n + 1} 1 {n + 1} ")]
+    lines[fibre[0]] = f"{n + 1} 6 {n + 1} {2 * (n + 1)}"
+    return "\n".join(lines) + "\n"
+
+
+def test_a_bundle_pressed_onto_a_contact_breaks_as_its_closed_form_says(tmp_path):
+    """The bundle sinks onto a contact and rises off it as fibres break (tools/tests/
+    test_quasistatic.py's case, for any thresholds). Top bar at y = 1 + w, the springs' rest
+    length 1 - delta: n k (w + delta) = KL (delta - w) + kc (d - 1 - w) while 1 + w < d, so
+    T = k (w + delta) = 2 k KL delta / (KL + n k) off the contact and
+    k (delta (2 KL + kc) + kc (d - 1)) / (n k + KL + kc) on it."""
+    n, kc, d, steps, eps_max = 100, 200.0, 0.999, 100, 0.03
+    kl = n * K / 3.0
+    (tmp_path / "bundle.data").write_text(contact_bundle_data(n))
+    run_lmp(CONTACT_BUNDLE.format(kl=kl, kc=kc, d=d, eps_max=eps_max, steps=steps), 1, tmp_path)
+    table = np.loadtxt(tmp_path / "thresholds.dump", skiprows=9, max_rows=n + 2)
+    fibres = table[table[:, 2] == 1]
+    expected, eps, avalanche, on_contact = [], 0.0, 0, 0
+    for j, index in enumerate(np.argsort(fibres[:, 3])):
+        intact, strength = n - j, fibres[index, 3]
+        delta = strength * (kl + intact * K) / (2 * K * kl)
+        if 1.0 + delta * (kl - intact * K) / (kl + intact * K) < d:
+            delta = (strength * (intact * K + kl + kc) / K - kc * (d - 1.0)) / (2 * kl + kc)
+            on_contact += 1
+        needed = delta / 0.5
+        if needed > eps_max:
+            break
+        if needed > eps:
+            eps, avalanche = needed, avalanche + 1
+        expected.append((int(fibres[index, 0]), eps, avalanche))
+    breaks = read_breaks(tmp_path / "breaks.bundle")
+    check(len(breaks) == len(expected) > 20 and 0 < on_contact < len(expected),
+          f"{len(breaks)} breaks, the closed form {len(expected)}, {on_contact} of them on the contact")
+    check([int(b["atom1"]) for b in breaks] == [a for a, _, _ in expected], "in the closed form's order")
+    worst = max(abs(b["eps"] - e) / e for b, (_, e, _) in zip(breaks, expected))
+    check(worst < 1e-8, f"at its strains (largest relative difference {worst:.2g})")
+    check([int(b["avalanche"]) for b in breaks] == [a for _, _, a in expected], "in its avalanches")
+
+
 BAD = [
     ("bond_style", "bond_style harmonic\nbond_coeff * 100.0 1.0\n", "needs bond_style spring/weibull"),
     ("group", "run_style quasistatic free nosuch\n", "group nosuch does not exist"),
