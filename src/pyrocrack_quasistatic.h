@@ -210,6 +210,9 @@ class Solver {
     }
     pattern = build_pattern(s);
     pack();
+    atoms_of_dof.assign(s.ndof, 0.0);
+    for (int d : s.dof)
+      if (d >= 0) atoms_of_dof[d] += 1.0;
     factor.analyse(pattern.n, pattern.colptr, pattern.rowind);
   }
 
@@ -230,10 +233,14 @@ class Solver {
   }
   void clear_record() { record.clear(); }
   // the largest residual force on an unknown
+  // the largest residual force per atom: on a fibre's coordinate, or a bar's net force over the
+  // number of its atoms (a bar's equation sums the forces of all its atoms, whose round-off grows
+  // with their number: 1e-11 for the 1600 atoms of an 800-fibre bar, the default tolerance)
   double residual_norm() const
   {
     double size = 0.0;
-    for (double f : residual) size = std::max(size, std::fabs(f));
+    for (std::size_t i = 0; i < residual.size(); ++i)
+      size = std::max(size, std::fabs(residual[i]) / atoms_of_dof[i]);
     return size;
   }
   double force_tolerance() const { return force_tol; }
@@ -280,6 +287,7 @@ class Solver {
   std::vector<double> base;    // 2 per bond: its vector at the reference positions
   std::vector<double> nx, ny, len, tension, axial;
   std::vector<double> previous_tension;    // before the last Newton step
+  std::vector<double> atoms_of_dof;        // how many atoms' coordinates follow each unknown
   std::vector<char> active;
   std::vector<double> residual;
   bool have_factor = false;

@@ -18,7 +18,6 @@
 #include "quasistatic.h"
 
 #include "atom.h"
-#include "atom_vec.h"
 #include "bond_spring_weibull.h"
 #include "citeme.h"
 #include "comm.h"
@@ -44,7 +43,6 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
-#include <map>
 #include <sstream>
 
 using namespace LAMMPS_NS;
@@ -323,10 +321,8 @@ void Quasistatic::build_scene()
   int ndof = 0;
   std::vector<int> bar_dof(bar_bits.size(), -1);
   const int *mask = atom->mask;
-  std::map<tagint, int> index_of;
   for (int i = 0; i < nlocal; ++i) {
     atom_tag[i] = atom->tag[i];
-    index_of[atom->tag[i]] = i;
     scene.x[2 * i] = atom->x[i][0];
     scene.x[2 * i + 1] = atom->x[i][1];
     int bars = 0;
@@ -372,8 +368,8 @@ void Quasistatic::build_scene()
       if (!newton_bond && other < atom->tag[i]) continue;
       const int type = atom->bond_type[i][m];
       if (type <= 0) continue;
-      auto found = index_of.find(other);
-      if (found == index_of.end())
+      const int j = atom->map(other);
+      if (j < 0 || j >= nlocal)
         error->one(FLERR, "run_style quasistatic: bond atom {} missing", other);
       int spring_type = type;
       bool intact = true;
@@ -385,7 +381,7 @@ void Quasistatic::build_scene()
                      "breaks into", type);
       }
       scene.a.push_back(i);
-      scene.b.push_back(found->second);
+      scene.b.push_back(j);
       scene.spring_type.push_back(spring_type);
       scene.intact.push_back(intact);
       scene.threshold.push_back(intact ? springs->threshold(spring_type, atom->tag[i], other)

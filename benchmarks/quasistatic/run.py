@@ -205,22 +205,19 @@ def main():
         plot(results)
         return
     parts = args.parts.split(",")
-    results = {}
-    with tempfile.TemporaryDirectory() as scratch:
-        scratch = pathlib.Path(scratch)
-        if "paired" in parts:
-            sizes = [tuple(map(int, s.split("x"))) for s in args.sizes.split(",")]
-            results["paired"] = paired(args.lmp, sizes, args.repeats, scratch)
-        if "scaling" in parts:
-            results["scaling"] = scaling(args.lmp, [int(x) for x in args.nx_scaling.split(",")], scratch)
-        if "ftol" in parts:
-            results["ftol"] = ftol(args.lmp, scratch)
-    old = json.loads(pathlib.Path(args.json).read_text()) if pathlib.Path(args.json).exists() else {}
-    old.update(results)
-    pathlib.Path(args.json).write_text(json.dumps(old, indent=1))
-    report(old)
-    if "scaling" in old:
-        plot(old)
+    path = pathlib.Path(args.json)
+    results = json.loads(path.read_text()) if path.exists() else {}
+    sizes = [tuple(map(int, s.split("x"))) for s in args.sizes.split(",")]
+    work = {"paired": lambda scratch: paired(args.lmp, sizes, args.repeats, scratch),
+            "scaling": lambda scratch: scaling(args.lmp, [int(x) for x in args.nx_scaling.split(",")], scratch),
+            "ftol": lambda scratch: ftol(args.lmp, scratch)}
+    for part in parts:
+        with tempfile.TemporaryDirectory() as scratch:
+            results[part] = work[part](pathlib.Path(scratch))
+        path.write_text(json.dumps(results, indent=1))    # each part kept as soon as it is done
+    report(results)
+    if "scaling" in results:
+        plot(results)
 
 
 if __name__ == "__main__":
