@@ -12,7 +12,7 @@ import subprocess
 import numpy as np
 import pytest
 
-from harness import LMP, check, run_lmp
+from harness import LMP, MPIEXEC, check, mpi_env, run_lmp
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
 DECK = TOP / "examples" / "pyrolysis" / "in.pyrolysis"
@@ -336,3 +336,16 @@ def test_two_ranks_are_an_error_naming_the_alternatives(tmp_path):
         run_lmp(DECK, 2, tmp_path, dict(nx=10, ny=4, steps=100, integrator="quasistatic"))
     check("one MPI rank" in str(failure.value) and "-partition" in str(failure.value),
           "2 ranks: ERROR naming one rank and -partition")
+
+
+def test_partitions_run_a_sample_each_in_the_limit(tmp_path):
+    """The ensemble way around the one-rank restriction: -partition 2x1, a seed per partition."""
+    (tmp_path / "runs").mkdir()
+    cmd = [MPIEXEC, "-np", "2", "--oversubscribe", LMP, "-partition", "2x1", "-in",
+           str(TOP / "examples" / "pyrolysis" / "in.partition"), "-var", "seeds", "1 2", "-var", "runs",
+           "runs", "-var", "deck", str(DECK), "-var", "nx", "30", "-var", "ny", "6", "-var", "steps", "2000",
+           "-var", "integrator", "quasistatic", "-screen", "none", "-nocite"]
+    subprocess.run(cmd, cwd=tmp_path, env=mpi_env(), check=True, capture_output=True, timeout=300)
+    records = [read_breaks(tmp_path / "runs" / f"seed-{seed}" / "breaks.pyrolysis") for seed in (1, 2)]
+    check(all(len(r) > 100 for r in records) and records[0] != records[1],
+          f"two samples of their own seeds: {len(records[0])} and {len(records[1])} breaks")
