@@ -55,6 +55,21 @@ make_package_tree() {
   mv "$tmp" "$tree"
 }
 
+# run_style quasistatic factorises with CHOLMOD (libsuitesparse-dev): its header is on the
+# system's include path (suitesparse/cholmod.h), its library is linked to LAMMPS by a block at the
+# end of the tree's own cmake/CMakeLists.txt (a file of the copy, not a hard link), added once
+link_package_libraries() {
+  local file=$1/cmake/CMakeLists.txt
+  grep -q '^# PYROCRACK: CHOLMOD for run_style quasistatic$' "$file" && return 0
+  cat >> "$file" <<'CMAKE'
+# PYROCRACK: CHOLMOD for run_style quasistatic
+if(PKG_PYROCRACK)
+  find_library(PYROCRACK_CHOLMOD cholmod REQUIRED)
+  target_link_libraries(lammps PRIVATE ${PYROCRACK_CHOLMOD})
+endif()
+CMAKE
+}
+
 # copy what changed (unchanged files keep their time stamps, so make rebuilds only what changed)
 sync_package() {
   local folder=$1 file name
@@ -90,9 +105,8 @@ if [ -n "$package_src" ]; then
   src="$cache/src/$(basename "$plain")-PYROCRACK-$(echo "$plain" | sha256sum | cut -c1-8)"
   mkdir -p "$cache/src"
   make_package_tree "$plain" "$src"
-  # run_style quasistatic's CHOLMOD (libsuitesparse-dev): its header is on the system's include
-  # path (suitesparse/cholmod.h), its library goes on LAMMPS's link lines
-  options+=(-D PKG_PYROCRACK=on -D "CMAKE_SHARED_LINKER_FLAGS=-lcholmod" -D "CMAKE_EXE_LINKER_FLAGS=-lcholmod")
+  link_package_libraries "$src"
+  options+=(-D PKG_PYROCRACK=on)
 fi
 
 version=$(sed -n 's/^#define LAMMPS_VERSION "\(.*\)"/\1/p' "$src/src/version.h" | tr -d ' ')

@@ -148,6 +148,24 @@ void Quasistatic::setup(int flag)
   }
   update->setupflag = 1;
   atom->setup();
+  setup_neighbors();
+  force->setup();
+  solve_setup(true);
+  output->setup(flag);
+  update->setupflag = 0;
+}
+
+void Quasistatic::setup_minimal(int flag)
+{
+  update->setupflag = 1;
+  if (flag) setup_neighbors();
+  solve_setup(false);
+  update->setupflag = 0;
+}
+
+// atoms to their subdomains and the neighbor (bond) lists built, as Verlet's setup does
+void Quasistatic::setup_neighbors()
+{
   modify->setup_pre_exchange();
   domain->pbc();
   domain->reset_box();
@@ -161,55 +179,25 @@ void Quasistatic::setup(int flag)
   neighbor->build(1);
   modify->setup_post_neighbor();
   neighbor->ncalls = 0;
-
-  force->setup();
-  ev_set(update->ntimestep);
-  force_clear();
-  modify->setup_pre_force(vflag);    // fix adapt sets the strain of this step
-
-  double t0 = platform::walltime();
-  build_scene();
-  open_breaks();
-  solve_or_error(true, segment_at((double) update->ntimestep));
-  write_breaks();
-  write_back();
-  seconds += platform::walltime() - t0;
-  reneighbor();
-
-  compute_forces();
-  modify->setup(vflag);
-  output->setup(flag);
-  update->setupflag = 0;
 }
 
-void Quasistatic::setup_minimal(int flag)
+// the scene at the current step: fix adapt sets its strain, the lattice is relaxed there (with
+// the avalanches of springs already overloaded), and the forces of that state are computed
+void Quasistatic::solve_setup(bool record)
 {
-  update->setupflag = 1;
-  if (flag) {
-    modify->setup_pre_exchange();
-    domain->pbc();
-    domain->reset_box();
-    comm->setup();
-    if (neighbor->style) neighbor->setup_bins();
-    comm->exchange();
-    comm->borders();
-    domain->image_check();
-    domain->box_too_small_check();
-    modify->setup_pre_neighbor();
-    neighbor->build(1);
-    modify->setup_post_neighbor();
-    neighbor->ncalls = 0;
-  }
   ev_set(update->ntimestep);
   force_clear();
   modify->setup_pre_force(vflag);
+  const double t0 = platform::walltime();
   build_scene();
+  if (record) open_breaks();
   solve_or_error(true, segment_at((double) update->ntimestep));
+  if (record) write_breaks();
   write_back();
+  seconds += platform::walltime() - t0;
   reneighbor();
   compute_forces();
   modify->setup(vflag);
-  update->setupflag = 0;
 }
 
 /* ----------------------------------------------------------------------

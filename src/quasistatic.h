@@ -77,6 +77,8 @@ class Quasistatic : public Integrate {
   double seconds;
 
   bool stop_at(bigint, bool) const;
+  void setup_neighbors();
+  void solve_setup(bool record);
   void build_scene();
   pyrocrack::quasistatic::Segment segment_at(double t);
   pyrocrack::quasistatic::Segment segment_to_now(double t);

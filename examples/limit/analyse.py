@@ -34,9 +34,16 @@ def headline(table):
 
 
 def ensemble(folder):
+    """{seed: headline} of the samples that reached the loading's end (the others are named)."""
+    records = {int(seed.name.split("-")[1]): sample.read_record(seed)
+               for seed in pathlib.Path(folder).glob("seed-*")}
+    end = max((record["Step"][-1] for record in records.values() if record.get("Step")), default=None)
     out = {}
-    for seed in sorted(pathlib.Path(folder).glob("seed-*"), key=lambda p: int(p.name.split("-")[1])):
-        out[int(seed.name.split("-")[1])] = headline(sample.read_record(seed))
+    for seed, record in sorted(records.items()):
+        if record.get("Step") and record["Step"][-1] == end:
+            out[seed] = headline(record)
+        else:
+            print(f"{folder}: seed {seed} left out (unfinished)", file=sys.stderr)
     return out
 
 

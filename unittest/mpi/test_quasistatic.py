@@ -224,32 +224,12 @@ def test_the_fibre_bundle_breaks_as_its_closed_form_says(tmp_path):
     check([int(b["avalanche"]) for b in breaks] == [a for _, _, a in expected], "in its avalanches")
 
 
-CONTACT_BUNDLE = """
-units lj
-dimension 2
-atom_style bond
-boundary f f p
-read_data bundle.data
-bond_style spring/weibull seed 3
-bond_coeff 1 spring 100.0 0.5 4 1.0 0.5 broken 2
-bond_coeff 2 contact 100.0 0.5
-bond_coeff 3 spring {kl} 1e9 4 1.0 0.5 broken 4
-bond_coeff 4 contact {kl} 0.5
-bond_coeff 5 spring 100.0 1e9 4 1.0 0.5 broken 6
-bond_coeff 6 contact {kc} {d}
-comm_modify cutoff 3.0
-group top type 2
-group nothing empty
-variable eps equal {eps_max}*step/{steps}
-fix load all adapt 1 bond spring/weibull eps 1 v_eps bond spring/weibull eps 3 v_eps reset no
-compute bonds all property/local batom1 batom2 btype
-compute springs all bond/local b1
-dump thresholds all local {steps} thresholds.dump c_bonds[1] c_bonds[2] c_bonds[3] c_springs
-dump_modify thresholds format float %.17g
-run_style quasistatic free nothing bar top breaks breaks.bundle
-thermo {steps}
-run {steps}
-"""
+# the bundle's deck with a spring type that never occurs (5) whose broken type (6) is the contact
+CONTACT_BUNDLE = BUNDLE.replace("seed {seed}", "seed 3").replace(
+    "bond_coeff 1 spring 100.0 1.0 4", "bond_coeff 1 spring 100.0 0.5 4").replace(
+    "bond_coeff 4 contact {kl} 0.5\n",
+    "bond_coeff 4 contact {kl} 0.5\nbond_coeff 5 spring 100.0 1e9 4 1.0 0.5 broken 6\n"
+    "bond_coeff 6 contact {kc} {d}\n").replace("group bottom type 1\n", "")
 
 
 def contact_bundle_data(n):
