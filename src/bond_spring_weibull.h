@@ -83,8 +83,6 @@ class BondSpringWeibull : public Bond {
   double force_scale() const;
   // the whole law of a bond type, for solvers that evaluate it themselves (run_style quasistatic)
   pyrocrack::BondLaw law(int type) const;
-  // the seed of the thresholds
-  std::uint64_t threshold_seed() const { return seed; }
 
  protected:
   std::uint64_t seed;

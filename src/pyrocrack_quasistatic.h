@@ -231,7 +231,6 @@ class Solver {
     order_offset = breaks_before;
     avalanche_count = avalanches_before;
   }
-  void clear_record() { record.clear(); }
   // the largest residual force on an unknown
   // the largest residual force per atom: on a fibre's coordinate, or a bar's net force over the
   // number of its atoms (a bar's equation sums the forces of all its atoms, whose round-off grows
@@ -250,7 +249,6 @@ class Solver {
     for (std::size_t k = 0; k < s.a.size(); ++k) peak = std::max(peak, load_of(k));
     return peak;
   }
-  const Pattern &hessian_pattern() const { return pattern; }
 
   // equilibrium at the segment's start, and the avalanches of springs already overloaded
   void begin(const Segment &at)

@@ -133,6 +133,10 @@ void Quasistatic::init()
     if (!input->variable->equalstyle(v))
       error->all(FLERR, "run_style quasistatic: variable {} is not equal-style", stretch_name);
   }
+  end_of_step_every.clear();
+  for (const auto &fix : modify->get_fix_list())
+    if (fix->nevery > 0 && (FixConst::END_OF_STEP & fix->setmask()))
+      end_of_step_every.push_back(fix->nevery);
   ev_setup();
 }
 
@@ -248,10 +252,8 @@ void Quasistatic::run(int n)
 bool Quasistatic::stop_at(bigint ntimestep, bool last) const
 {
   if (last || ntimestep == output->next) return true;
-  for (const auto &fix : modify->get_fix_list())
-    if (fix->nevery > 0 && (ntimestep % fix->nevery) == 0 &&
-        (FixConst::END_OF_STEP & fix->setmask()))
-      return true;
+  for (const int every : end_of_step_every)
+    if ((ntimestep % every) == 0) return true;
   return false;
 }
 

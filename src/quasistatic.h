@@ -62,6 +62,7 @@ class Quasistatic : public Integrate {
  private:
   std::string free_group, stretch_name, breaks_path;
   std::vector<std::string> bar_groups;
+  std::vector<int> end_of_step_every;    // the intervals of the fixes that act at a step's end
   double force_tolerance, load_tolerance;
 
   class BondSpringWeibull *springs;
