@@ -8,12 +8,13 @@ the loading) against the reference at the same strains:
   broken   mean |matrix_fraction - reference| (broken fraction of all matrix springs)
   nseg     mean |N_seg t/l - reference| (the deck's crack/cluster rules, reach + rhombus)
   jaccard  1 - mean Jaccard index of the broken matrix springs over the bond dump's frames
-References: "quasistatic" = pyrocrack quasistatic on the same thresholds (the T -> infinity,
-no-inertia limit), "converged" = the same T and damping with fix gear order 4 at dt = 0.0025
+References: "quasistatic" = the deck in its quasi-static limit on the same thresholds
+(-var integrator quasistatic, run_style quasistatic: the T -> infinity, no-inertia limit; the
+200 x 10 results of 15 Dec came from pyrocrack quasistatic, which finds the same breaks), "converged" = the same T and damping with fix gear order 4 at dt = 0.0025
 (the dt -> 0 limit of the dynamics at that loading rate).
 
 Usage: /usr/bin/python3 benchmarks/speed_accuracy/run.py [--lmp build/bin/lmp] [--nx 200 --ny 10]
-       [--quick] [--plot-only] [--add 'gear 4:0.035:200:1' ...]     (results: benchmarks/speed_accuracy/results.json; figure:
+       [--quick] [--plot-only] [--add 'gear 4:0.035:200:1' ...] [--json FILE] [--png FILE]     (results: benchmarks/speed_accuracy/results.json; figure:
        docs/figures/speed-accuracy.png)
 """
 import argparse
@@ -27,6 +28,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -95,19 +97,25 @@ def run_point(lmp, point, work, args):
 
 
 def quasistatic_reference(lmp, work, args):
-    """The deck's scene written once (a short run), solved quasi-statically at the rows' strains."""
-    scene = work / "scene"
-    point = {"method": "gear 4", "dt": 0.01, "T": ROWS * 1.0, "damping": 1.0}
-    run = run_point(lmp, point, scene, args)
-    if "failed" in run:
-        raise RuntimeError(f"the scene run failed: {run['failed']}")
+    """The deck's scene in its quasi-static limit (-var integrator quasistatic: run_style
+    quasistatic), a step per thermo row: the breaks between two rows are found at their exact
+    strains all the same. Its cost is the run's wall time."""
+    folder = work / "quasistatic"
+    folder.mkdir(parents=True)
+    variables = {"nx": args.nx, "ny": args.ny, "steps": ROWS, "out": 1, "integrator": "quasistatic"}
     start = time.perf_counter()
-    quasistatic.run_command(scene, out=work / "quasistatic", rows=ROWS, cracks=True,
-                            report=lambda line: None)
+    subprocess.run([lmp, "-in", str(DECK), "-log", "log.lammps", "-screen", "none", "-nocite"]
+                   + [w for k, v in variables.items() for w in ("-var", k, str(v))],
+                   cwd=folder, check=True, capture_output=True, text=True)
     wall = time.perf_counter() - start
-    table = logfile.read_thermo(work / "quasistatic" / quasistatic.TABLE)[-1]
-    breaks = quasistatic.read_breaks(work / "quasistatic" / quasistatic.BREAKS)
-    return {"wall": wall, "eps": table["eps"], "broken/bonds": table["broken/bonds"],
+    table = logfile.read_thermo(folder / "log.lammps")[-1]
+    lines = (folder / "breaks.pyrolysis").read_text().splitlines()
+    names = lines[0].lstrip("# ").split()
+    breaks = [SimpleNamespace(**{name: float(value) for name, value in zip(names, line.split())})
+              for line in lines[1:]]
+    for event in breaks:
+        event.atom1, event.atom2, event.type = int(event.atom1), int(event.atom2), int(event.type)
+    return {"wall": wall, "eps": table["eps"], "broken/bonds": table["matrix_fraction"],
             "Nseg_t/l": table["Nseg_t/l"], "breaks": breaks}
 
 
@@ -152,11 +160,11 @@ def measure(args):
     lmp = args.lmp
     if args.add:
         points = [parse_point(text) for text in args.add]
-        results = json.loads(RESULTS.read_text())
+        results = json.loads(args.json.read_text())
     else:
         points = sweep(args.quick)
         random.Random(1).shuffle(points)    # machine load spread over all methods alike
-        results = {"args": {k: v for k, v in vars(args).items() if k not in ("lmp", "add")},
+        results = {"args": {k: v for k, v in vars(args).items() if k not in ("lmp", "add", "json", "png")},
                    "points": []}
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
@@ -191,7 +199,7 @@ def measure(args):
                                             steps / eps_max)
             results["points"].append(entry)
             print(json.dumps(entry), flush=True)
-    RESULTS.write_text(json.dumps(results, indent=1) + "\n")
+    args.json.write_text(json.dumps(results, indent=1) + "\n")
     return results
 
 
@@ -274,8 +282,9 @@ def plot(results, path):
     handles, labels = axes[0, 0].get_legend_handles_labels()
     figure.legend(handles, labels, loc="lower center", ncol=5, fontsize=8)
     meta = results["args"]
+    times = sorted({p["T"] for p in results["points"]})
     figure.suptitle(f"Speed against accuracy: {meta['nx']} × {meta['ny']} scene, one seed; (a)-(d) "
-                    "damping 1, marker size grows with the loading time T (25 … 400); "
+                    f"damping 1, marker size grows with the loading time T ({times[0]:g} … {times[-1]:g}); "
                     f"quasi-static reference {results['quasistatic']['wall']:.0f} s", fontsize=10)
     figure.tight_layout(rect=(0, 0.05, 1, 0.96))
     figure.savefig(path, dpi=120)
@@ -290,9 +299,11 @@ def main():
     parser.add_argument("--plot-only", action="store_true", help="redraw from results.json")
     parser.add_argument("--add", action="append", metavar="METHOD:DT:T:DAMPING",
                         help="measure these points too and add them to results.json")
+    parser.add_argument("--json", type=pathlib.Path, default=RESULTS, help="results file")
+    parser.add_argument("--png", type=pathlib.Path, default=FIGURE, help="figure file")
     args = parser.parse_args()
-    results = json.loads(RESULTS.read_text()) if args.plot_only else measure(args)
-    plot(results, FIGURE)
+    results = json.loads(args.json.read_text()) if args.plot_only else measure(args)
+    plot(results, args.png)
 
 
 if __name__ == "__main__":
