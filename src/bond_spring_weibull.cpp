@@ -150,10 +150,10 @@ void BondSpringWeibull::settings(int narg, char **arg)
     } else if (strcmp(arg[iarg], "overshoot") == 0) {
       if (iarg + 2 > narg)
         utils::missing_cmd_args(FLERR, "bond_style spring/weibull overshoot", error);
-      overshoot = strcmp(arg[iarg + 1], "none") == 0
-          ? 0.0
-          : utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (overshoot < 0.0)
+      // 0 stands for "none" inside; a number must be a limit
+      const bool none = strcmp(arg[iarg + 1], "none") == 0;
+      overshoot = none ? 0.0 : utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!none && overshoot <= 0.0)
         error->all(FLERR, iarg + 2,
                    "Bond style spring/weibull overshoot must be > 0 or none, not {}",
                    arg[iarg + 1]);

@@ -459,6 +459,9 @@ TEST_F(BondSpringWeibullTest, BadInputEndsInANamedError)
                       "Bond style spring/weibull: unknown keyword damp");
   EXPECT_LAMMPS_ERROR(style("bond_style spring/weibull seed 3 overshoot -1"),
                       "overshoot must be > 0 or none, not -1");
+  // 0 would silently mean none
+  EXPECT_LAMMPS_ERROR(style("bond_style spring/weibull seed 3 overshoot 0"),
+                      "overshoot must be > 0 or none, not 0");
   EXPECT_LAMMPS_ERROR(style("bond_style spring/weibull seed 3 overshoot"), "[Ii]llegal|[Mm]issing");
 
   const std::map<std::string, std::string> bad_coeffs = {
