@@ -49,8 +49,6 @@
 #include <cstdint>
 #include <vector>
 
-#include "pyrocrack_weibull.h"
-
 namespace pyrocrack::load {
 
 // The x-force a bond of tension T along (dx, dy) passes across any vertical line it crosses.

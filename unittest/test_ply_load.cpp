@@ -2,6 +2,7 @@
 // without LAMMPS: bins and their overlaps, order-free exact sums, and the relief rule on
 // profiles whose count is plain. The compute on relaxed lattices: mpi/test_segmentation_patterns.py.
 #include "pyrocrack_ply_load.h"
+#include "pyrocrack_weibull.h"
 
 #include <gtest/gtest.h>
 
