@@ -204,20 +204,33 @@ def test_the_fibre_bundle_breaks_as_its_closed_form_says(tmp_path):
     n, kl, steps, eps_max = 400, 40000.0, 100, 0.03
     (tmp_path / "bundle.data").write_text(bundle_data(n))
     run_lmp(BUNDLE.format(seed=11, kl=kl, eps_max=eps_max, steps=steps), 1, tmp_path)
-    table = np.loadtxt(tmp_path / "thresholds.dump", skiprows=9, max_rows=n + 1)
+    expected = closed_form(tmp_path, n, eps_max,
+                           lambda strength, intact: strength * (kl + intact * K) / (2 * K * kl))
+    breaks = read_breaks(tmp_path / "breaks.bundle")
+    check(len(breaks) == len(expected) > 50, f"{len(breaks)} breaks, the closed form {len(expected)}")
+    check_against_closed_form(breaks, expected)
+
+
+def closed_form(folder, n, eps_max, delta_of):
+    """[(atom1, eps, avalanche)] of the bundle's breaks by hand, from the thresholds the run
+    dumped: the j-th weakest breaks where delta_of(its threshold, intact springs) = (r0 - rcore)
+    eps is reached, or at once (the same avalanche) if that is already behind."""
+    path = folder / "thresholds.dump"
+    entries = int(path.read_text().splitlines()[3])    # ITEM: NUMBER OF ENTRIES of the first frame
+    table = np.loadtxt(path, skiprows=9, max_rows=entries)
     fibres = table[table[:, 2] == 1]
-    order = np.argsort(fibres[:, 3])
     expected, eps, avalanche = [], 0.0, 0
-    for j, index in enumerate(order):
-        intact = n - j
-        needed = fibres[index, 3] * (kl + intact * K) / (2 * K * kl) / 0.5
+    for j, index in enumerate(np.argsort(fibres[:, 3])):
+        needed = delta_of(fibres[index, 3], n - j) / 0.5
         if needed > eps_max:
             break
         if needed > eps:
             eps, avalanche = needed, avalanche + 1
         expected.append((int(fibres[index, 0]), eps, avalanche))
-    breaks = read_breaks(tmp_path / "breaks.bundle")
-    check(len(breaks) == len(expected) > 50, f"{len(breaks)} breaks, the closed form {len(expected)}")
+    return expected
+
+
+def check_against_closed_form(breaks, expected):
     check([int(b["atom1"]) for b in breaks] == [a for a, _, _ in expected], "in the closed form's order")
     worst = max(abs(b["eps"] - e) / e for b, (_, e, _) in zip(breaks, expected))
     check(worst < 1e-8, f"at its strains (largest relative difference {worst:.2g})")
@@ -253,28 +266,21 @@ def test_a_bundle_pressed_onto_a_contact_breaks_as_its_closed_form_says(tmp_path
     kl = n * K / 3.0
     (tmp_path / "bundle.data").write_text(contact_bundle_data(n))
     run_lmp(CONTACT_BUNDLE.format(kl=kl, kc=kc, d=d, eps_max=eps_max, steps=steps), 1, tmp_path)
-    table = np.loadtxt(tmp_path / "thresholds.dump", skiprows=9, max_rows=n + 2)
-    fibres = table[table[:, 2] == 1]
-    expected, eps, avalanche, on_contact = [], 0.0, 0, 0
-    for j, index in enumerate(np.argsort(fibres[:, 3])):
-        intact, strength = n - j, fibres[index, 3]
+    contact = []
+
+    def delta_of(strength, intact):
         delta = strength * (kl + intact * K) / (2 * K * kl)
-        if 1.0 + delta * (kl - intact * K) / (kl + intact * K) < d:
-            delta = (strength * (intact * K + kl + kc) / K - kc * (d - 1.0)) / (2 * kl + kc)
-            on_contact += 1
-        needed = delta / 0.5
-        if needed > eps_max:
-            break
-        if needed > eps:
-            eps, avalanche = needed, avalanche + 1
-        expected.append((int(fibres[index, 0]), eps, avalanche))
+        if 1.0 + delta * (kl - intact * K) / (kl + intact * K) >= d:
+            return delta
+        contact.append(intact)
+        return (strength * (intact * K + kl + kc) / K - kc * (d - 1.0)) / (2 * kl + kc)
+
+    expected = closed_form(tmp_path, n, eps_max, delta_of)
+    on_contact = sum(1 for intact in contact if intact > n - len(expected))
     breaks = read_breaks(tmp_path / "breaks.bundle")
     check(len(breaks) == len(expected) > 20 and 0 < on_contact < len(expected),
           f"{len(breaks)} breaks, the closed form {len(expected)}, {on_contact} of them on the contact")
-    check([int(b["atom1"]) for b in breaks] == [a for a, _, _ in expected], "in the closed form's order")
-    worst = max(abs(b["eps"] - e) / e for b, (_, e, _) in zip(breaks, expected))
-    check(worst < 1e-8, f"at its strains (largest relative difference {worst:.2g})")
-    check([int(b["avalanche"]) for b in breaks] == [a for _, _, a in expected], "in its avalanches")
+    check_against_closed_form(breaks, expected)
 
 
 BAD = [
