@@ -175,132 +175,18 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
   matrix_listed.assign(ntypes + 1, 0);
   interface_listed.assign(ntypes + 1, 0);
 
-  int iarg = 3;
-  while (iarg < narg) {
-    const int side = side_index(arg[iarg]);
-    if (strcmp(arg[iarg], "matrix") == 0) {
-      parse_types(++iarg, narg, arg, matrix_listed, "matrix");
-    } else if (strcmp(arg[iarg], "interface") == 0) {
-      parse_types(++iarg, narg, arg, interface_listed, "interface");
-    } else if (side >= 0) {
-      if (iarg + 2 > narg)
-        utils::missing_cmd_args(FLERR, "compute crack/cluster " + std::string(arg[iarg]), error);
-      if (group->find(arg[iarg + 1]) < 0)
-        error->all(FLERR, iarg + 1, "Compute crack/cluster: group {} for side {} does not exist",
-                   arg[iarg + 1], arg[iarg]);
-      side_group[side] = arg[iarg + 1];
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "outside") == 0) {
-      outside_given = true;
-      ++iarg;
-      // a side name followed by a group ID starts that side's keyword instead
-      while (iarg < narg && side_index(arg[iarg]) >= 0 &&
-             !(iarg + 1 < narg && !is_keyword(arg[iarg + 1]) && group->find(arg[iarg + 1]) >= 0)) {
-        outside |= SIDE_FLAG[side_index(arg[iarg])];
-        ++iarg;
-      }
-      if (outside == 0u)
-        error->all(FLERR, iarg,
-                   "Compute crack/cluster: outside needs one or more of top, bottom, "
-                   "left, right");
-    } else if (strcmp(arg[iarg], "join") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute crack/cluster join", error);
-      if (strcmp(arg[iarg + 1], "triangle") == 0)
-        join_rhombus = false;
-      else if (strcmp(arg[iarg + 1], "rhombus") == 0)
-        join_rhombus = true;
-      else
-        error->all(FLERR, iarg + 1,
-                   "Compute crack/cluster: join must be triangle or rhombus, not {}",
-                   arg[iarg + 1]);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "span") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute crack/cluster span", error);
-      if (strcmp(arg[iarg + 1], "inside") == 0)
-        span_rule = SPAN_INSIDE;
-      else if (strcmp(arg[iarg + 1], "reach") == 0)
-        span_rule = SPAN_REACH;
-      else
-        error->all(FLERR, iarg + 1, "Compute crack/cluster: span must be inside or reach, not {}",
-                   arg[iarg + 1]);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "segmentation") == 0) {
-      if (iarg + 2 > narg)
-        utils::missing_cmd_args(FLERR, "compute crack/cluster segmentation", error);
-      if (strcmp(arg[iarg + 1], "relief") == 0)
-        segmentation_rule = SEG_RELIEF;
-      else if (strcmp(arg[iarg + 1], "cluster") == 0)
-        segmentation_rule = SEG_CLUSTER;
-      else
-        error->all(FLERR, iarg + 1,
-                   "Compute crack/cluster: segmentation must be relief or cluster, not {}",
-                   arg[iarg + 1]);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "bin") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute crack/cluster bin", error);
-      bin_wanted = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (bin_wanted <= 0.0) error->all(FLERR, iarg + 1, "Compute crack/cluster: bin must be > 0");
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "relaxed") == 0 || strcmp(arg[iarg], "share") == 0 ||
-               strcmp(arg[iarg], "cut") == 0) {
-      if (iarg + 2 > narg)
-        utils::missing_cmd_args(FLERR, "compute crack/cluster " + std::string(arg[iarg]), error);
-      const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (value <= 0.0 || value > 1.0)
-        error->all(FLERR, iarg + 1, "Compute crack/cluster: {} must be in (0, 1], not {}",
-                   arg[iarg], value);
-      (strcmp(arg[iarg], "relaxed") == 0 ? relief.relaxed
-           : strcmp(arg[iarg], "share") == 0 ? relief.share
-                                              : relief.cut) = value;
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "through") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute crack/cluster through", error);
-      relief.through = utils::logical(FLERR, arg[iarg + 1], false, lmp) == 1;
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "incline") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute crack/cluster incline", error);
-      const double degrees = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (degrees < 0.0 || degrees > 60.0)
-        error->all(FLERR, iarg + 1,
-                   "Compute crack/cluster: incline must be in [0, 60] degrees from the vertical, "
-                   "not {}", degrees);
-      incline = degrees * MY_PI / 180.0;
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "delamination") == 0) {
-      if (iarg + 2 > narg)
-        utils::missing_cmd_args(FLERR, "compute crack/cluster delamination", error);
-      delamination_length = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (delamination_length < 0.0)
-        error->all(FLERR, iarg + 1,
-                   "Compute crack/cluster: delamination (a length in ply thicknesses) must be "
-                   ">= 0, not {}", delamination_length);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "stretch") == 0) {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "compute crack/cluster stretch", error);
-      if (strncmp(arg[iarg + 1], "v_", 2) != 0 || arg[iarg + 1][2] == '\0')
-        error->all(FLERR, iarg + 1,
-                   "Compute crack/cluster: stretch needs an equal-style variable (v_name), not {}",
-                   arg[iarg + 1]);
-      stretch_name = arg[iarg + 1] + 2;
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "thickness") == 0 || strcmp(arg[iarg], "length") == 0) {
-      if (iarg + 2 > narg)
-        utils::missing_cmd_args(FLERR, "compute crack/cluster " + std::string(arg[iarg]), error);
-      const double value = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (value <= 0.0)
-        error->all(FLERR, iarg + 1, "Compute crack/cluster: {} must be > 0", arg[iarg]);
-      (strcmp(arg[iarg], "thickness") == 0 ? thickness_user : length_user) = value;
-      iarg += 2;
-    } else {
-      error->all(FLERR, iarg, "Compute crack/cluster: unknown keyword {}", arg[iarg]);
-    }
-  }
+  parse_keywords(narg, arg);
 
   if (side_group[TOP].empty() || side_group[BOTTOM].empty())
     error->all(FLERR,
                "Compute crack/cluster: needs the top and bottom groups (keywords top, bottom)");
   if (side_group[LEFT].empty() != side_group[RIGHT].empty())
     error->all(FLERR, "Compute crack/cluster: needs both the left and the right group, or neither");
+  for (int s = 0; s < NSIDES; ++s)
+    for (int other = s + 1; other < NSIDES; ++other)
+      if (!side_group[s].empty() && side_group[s] == side_group[other])
+        error->all(FLERR, "Compute crack/cluster: sides {} and {} name the same group {}",
+                   SIDE_NAME[s], SIDE_NAME[other], side_group[s]);
   for (int t = 1; t <= ntypes; ++t)
     if (matrix_listed[t] && interface_listed[t])
       error->all(FLERR, "Compute crack/cluster: bond type {} is listed as matrix and as interface",
@@ -435,13 +321,209 @@ unsigned ComputeCrackCluster::boundary_rows_of(int mask) const
 
 /* ---------------------------------------------------------------------- */
 
+/* ----------------------------------------------------------------------
+   the keywords: one table drives the parser, the test for where a list of values ends, and the
+   refusal of a keyword given twice
+------------------------------------------------------------------------- */
+
+const std::vector<ComputeCrackCluster::Keyword> &ComputeCrackCluster::keywords()
+{
+  static const std::vector<Keyword> table = {
+      {"matrix", &ComputeCrackCluster::parse_matrix},
+      {"interface", &ComputeCrackCluster::parse_interface},
+      {"top", &ComputeCrackCluster::parse_side},
+      {"bottom", &ComputeCrackCluster::parse_side},
+      {"left", &ComputeCrackCluster::parse_side},
+      {"right", &ComputeCrackCluster::parse_side},
+      {"outside", &ComputeCrackCluster::parse_outside},
+      {"join", &ComputeCrackCluster::parse_join},
+      {"span", &ComputeCrackCluster::parse_span},
+      {"segmentation", &ComputeCrackCluster::parse_segmentation},
+      {"bin", &ComputeCrackCluster::parse_bin},
+      {"relaxed", &ComputeCrackCluster::parse_relief_fraction},
+      {"share", &ComputeCrackCluster::parse_relief_fraction},
+      {"cut", &ComputeCrackCluster::parse_relief_fraction},
+      {"through", &ComputeCrackCluster::parse_through},
+      {"incline", &ComputeCrackCluster::parse_incline},
+      {"delamination", &ComputeCrackCluster::parse_delamination},
+      {"stretch", &ComputeCrackCluster::parse_stretch},
+      {"thickness", &ComputeCrackCluster::parse_extent},
+      {"length", &ComputeCrackCluster::parse_extent},
+  };
+  return table;
+}
+
 bool ComputeCrackCluster::is_keyword(const char *word) const
 {
-  for (const char *k : {"matrix", "interface", "top", "bottom", "left", "right", "outside", "join",
-                        "span", "thickness", "length", "segmentation", "bin", "relaxed", "share",
-                        "cut", "through", "incline", "delamination"})
-    if (strcmp(word, k) == 0) return true;
+  for (const Keyword &k : keywords())
+    if (strcmp(word, k.name) == 0) return true;
   return false;
+}
+
+void ComputeCrackCluster::parse_keywords(int narg, char **arg)
+{
+  std::vector<std::string> given;
+  int iarg = 3;
+  while (iarg < narg) {
+    const Keyword *found = nullptr;
+    for (const Keyword &k : keywords())
+      if (strcmp(arg[iarg], k.name) == 0) found = &k;
+    if (!found) error->all(FLERR, iarg, "Compute crack/cluster: unknown keyword {}", arg[iarg]);
+    if (std::find(given.begin(), given.end(), found->name) != given.end())
+      error->all(FLERR, iarg, "Compute crack/cluster: keyword {} is given twice", found->name);
+    given.emplace_back(found->name);
+    (this->*found->parse)(iarg, narg, arg);
+  }
+}
+
+// the one value after keyword arg[iarg]
+const char *ComputeCrackCluster::value_of(int iarg, int narg, char **arg) const
+{
+  if (iarg + 2 > narg)
+    utils::missing_cmd_args(FLERR, "compute crack/cluster " + std::string(arg[iarg]), error);
+  return arg[iarg + 1];
+}
+
+// which of `choices` the value after keyword arg[iarg] is
+int ComputeCrackCluster::choice_of(int iarg, int narg, char **arg,
+                                   const std::vector<const char *> &choices) const
+{
+  const char *value = value_of(iarg, narg, arg);
+  for (std::size_t c = 0; c < choices.size(); ++c)
+    if (strcmp(value, choices[c]) == 0) return (int) c;
+  std::string allowed = choices[0];
+  for (std::size_t c = 1; c < choices.size(); ++c)
+    allowed += (c + 1 == choices.size() ? " or " : ", ") + std::string(choices[c]);
+  error->all(FLERR, iarg + 1, "Compute crack/cluster: {} must be {}, not {}", arg[iarg], allowed,
+             value);
+  return -1;
+}
+
+void ComputeCrackCluster::parse_matrix(int &iarg, int narg, char **arg)
+{
+  parse_types(++iarg, narg, arg, matrix_listed, "matrix");
+}
+
+void ComputeCrackCluster::parse_interface(int &iarg, int narg, char **arg)
+{
+  parse_types(++iarg, narg, arg, interface_listed, "interface");
+}
+
+void ComputeCrackCluster::parse_side(int &iarg, int narg, char **arg)
+{
+  const char *name = value_of(iarg, narg, arg);
+  if (group->find(name) < 0)
+    error->all(FLERR, iarg + 1, "Compute crack/cluster: group {} for side {} does not exist", name,
+               arg[iarg]);
+  side_group[side_index(arg[iarg])] = name;
+  iarg += 2;
+}
+
+void ComputeCrackCluster::parse_outside(int &iarg, int narg, char **arg)
+{
+  outside_given = true;
+  ++iarg;
+  // a side name followed by a group ID starts that side's keyword instead
+  while (iarg < narg && side_index(arg[iarg]) >= 0 &&
+         !(iarg + 1 < narg && !is_keyword(arg[iarg + 1]) && group->find(arg[iarg + 1]) >= 0)) {
+    outside |= SIDE_FLAG[side_index(arg[iarg])];
+    ++iarg;
+  }
+  if (outside == 0u)
+    error->all(FLERR, iarg,
+               "Compute crack/cluster: outside needs one or more of top, bottom, left, right");
+}
+
+void ComputeCrackCluster::parse_join(int &iarg, int narg, char **arg)
+{
+  join_rhombus = choice_of(iarg, narg, arg, {"triangle", "rhombus"}) == 1;
+  iarg += 2;
+}
+
+void ComputeCrackCluster::parse_span(int &iarg, int narg, char **arg)
+{
+  span_rule = choice_of(iarg, narg, arg, {"inside", "reach"}) == 0 ? SPAN_INSIDE : SPAN_REACH;
+  iarg += 2;
+}
+
+void ComputeCrackCluster::parse_segmentation(int &iarg, int narg, char **arg)
+{
+  segmentation_rule =
+      choice_of(iarg, narg, arg, {"relief", "cluster"}) == 0 ? SEG_RELIEF : SEG_CLUSTER;
+  iarg += 2;
+}
+
+void ComputeCrackCluster::parse_bin(int &iarg, int narg, char **arg)
+{
+  bin_wanted = utils::numeric(FLERR, value_of(iarg, narg, arg), false, lmp);
+  if (bin_wanted <= 0.0) error->all(FLERR, iarg + 1, "Compute crack/cluster: bin must be > 0");
+  const double box = domain->boxhi[0] - domain->boxlo[0];
+  if (bin_wanted > box)
+    error->all(FLERR, iarg + 1,
+               "Compute crack/cluster: bin {} is wider than the box along x ({}): the profile "
+               "needs two bins or more",
+               bin_wanted, box);
+  iarg += 2;
+}
+
+void ComputeCrackCluster::parse_relief_fraction(int &iarg, int narg, char **arg)
+{
+  const double value = utils::numeric(FLERR, value_of(iarg, narg, arg), false, lmp);
+  if (value <= 0.0 || value > 1.0)
+    error->all(FLERR, iarg + 1, "Compute crack/cluster: {} must be in (0, 1], not {}", arg[iarg],
+               value);
+  (strcmp(arg[iarg], "relaxed") == 0 ? relief.relaxed
+       : strcmp(arg[iarg], "share") == 0 ? relief.share
+                                          : relief.cut) = value;
+  iarg += 2;
+}
+
+void ComputeCrackCluster::parse_through(int &iarg, int narg, char **arg)
+{
+  relief.through = utils::logical(FLERR, value_of(iarg, narg, arg), false, lmp) == 1;
+  iarg += 2;
+}
+
+void ComputeCrackCluster::parse_incline(int &iarg, int narg, char **arg)
+{
+  const double degrees = utils::numeric(FLERR, value_of(iarg, narg, arg), false, lmp);
+  if (degrees < 0.0 || degrees > 60.0)
+    error->all(FLERR, iarg + 1,
+               "Compute crack/cluster: incline must be in [0, 60] degrees from the vertical, "
+               "not {}",
+               degrees);
+  incline = degrees * MY_PI / 180.0;
+  iarg += 2;
+}
+
+void ComputeCrackCluster::parse_delamination(int &iarg, int narg, char **arg)
+{
+  delamination_length = utils::numeric(FLERR, value_of(iarg, narg, arg), false, lmp);
+  if (delamination_length < 0.0)
+    error->all(FLERR, iarg + 1,
+               "Compute crack/cluster: delamination (a length in ply thicknesses) must be >= 0, "
+               "not {}",
+               delamination_length);
+  iarg += 2;
+}
+
+void ComputeCrackCluster::parse_stretch(int &iarg, int narg, char **arg)
+{
+  const char *name = value_of(iarg, narg, arg);
+  if (strncmp(name, "v_", 2) != 0 || name[2] == '\0')
+    error->all(FLERR, iarg + 1,
+               "Compute crack/cluster: stretch needs an equal-style variable (v_name), not {}",
+               name);
+  stretch_name = name + 2;
+  iarg += 2;
+}
+
+void ComputeCrackCluster::parse_extent(int &iarg, int narg, char **arg)
+{
+  const double value = utils::numeric(FLERR, value_of(iarg, narg, arg), false, lmp);
+  if (value <= 0.0) error->all(FLERR, iarg + 1, "Compute crack/cluster: {} must be > 0", arg[iarg]);
+  (strcmp(arg[iarg], "thickness") == 0 ? thickness_user : length_user) = value;
+  iarg += 2;
 }
 
 void ComputeCrackCluster::parse_types(int &iarg, int narg, char **arg, std::vector<char> &listed,

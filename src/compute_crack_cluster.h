@@ -144,6 +144,30 @@ class ComputeCrackCluster : public Compute {
   } work;
   double **profile_rows;
 
+  // the keywords' parsers: each reads its keyword at arg[iarg] and what follows, and moves iarg on
+  using KeywordParser = void (ComputeCrackCluster::*)(int &iarg, int narg, char **arg);
+  struct Keyword {
+    const char *name;
+    KeywordParser parse;
+  };
+  static const std::vector<Keyword> &keywords();
+  void parse_keywords(int narg, char **arg);
+  const char *value_of(int iarg, int narg, char **arg) const;
+  int choice_of(int iarg, int narg, char **arg, const std::vector<const char *> &choices) const;
+  void parse_matrix(int &iarg, int narg, char **arg);
+  void parse_interface(int &iarg, int narg, char **arg);
+  void parse_side(int &iarg, int narg, char **arg);
+  void parse_outside(int &iarg, int narg, char **arg);
+  void parse_join(int &iarg, int narg, char **arg);
+  void parse_span(int &iarg, int narg, char **arg);
+  void parse_segmentation(int &iarg, int narg, char **arg);
+  void parse_bin(int &iarg, int narg, char **arg);
+  void parse_relief_fraction(int &iarg, int narg, char **arg);
+  void parse_through(int &iarg, int narg, char **arg);
+  void parse_incline(int &iarg, int narg, char **arg);
+  void parse_delamination(int &iarg, int narg, char **arg);
+  void parse_stretch(int &iarg, int narg, char **arg);
+  void parse_extent(int &iarg, int narg, char **arg);
   void parse_types(int &iarg, int narg, char **arg, std::vector<char> &listed, const char *what);
   bool is_keyword(const char *word) const;
   unsigned boundary_rows_of(int mask) const;

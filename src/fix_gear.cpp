@@ -30,6 +30,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_store_atom.h"
+#include "bond_hybrid.h"
 #include "fix_viscous.h"
 #include "force.h"
 #include "group.h"
@@ -40,11 +41,12 @@
 #include "output.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
-#include <regex>
 #include <string>
+#include <vector>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -54,20 +56,8 @@ static constexpr double UNKNOWN = std::numeric_limits<double>::quiet_NaN();
 
 namespace {
 
-// what the user types to run past the stability limit: a deck that sets the keyword from an
-// index variable (stability ${name}) takes -var name warn on the command line
-std::string how_to_warn(const std::string &line, const char *fix_id)
-{
-  std::smatch match;
-  static const std::regex from_variable(R"(\bstability\s+\$(?:\{(\w+)\}|(\w)))");
-  if (std::regex_search(line, match, from_variable))
-    return fmt::format("-var {} warn (the variable sets fix {}'s keyword stability)",
-                       match[1].matched ? match[1].str() : match[2].str(), fix_id);
-  return fmt::format("fix {} ... stability warn", fix_id);
-}
-
-// fix viscous keeps its gamma per type protected; a pointer to the member, named through a
-// derived class, reads it without a copy of its parser
+// fix viscous keeps its gamma per type protected and offers no extract(); a pointer to the
+// member, named through a derived class, reads it without a copy of its parser
 struct ViscousGamma : FixViscous {
   static const double *of(FixViscous *fix) { return fix->*(&ViscousGamma::gamma); }
 };
@@ -83,8 +73,12 @@ FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg < 3) utils::missing_cmd_args(FLERR, "fix gear", error);
 
+  std::vector<std::string> given;
   int iarg = 3;
   while (iarg < narg) {
+    if (std::find(given.begin(), given.end(), arg[iarg]) != given.end())
+      error->all(FLERR, iarg, "Fix gear: keyword {} is given twice", arg[iarg]);
+    given.emplace_back(arg[iarg]);
     if (strcmp(arg[iarg], "order") == 0) {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix gear order", error);
       order = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -115,15 +109,12 @@ FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
       else
         error->all(FLERR, iarg + 1, "Fix gear: stability must be error or warn, not {}",
                    arg[iarg + 1]);
-      // the command as written, before variable substitution
-      stability_hint = how_to_warn(utils::point_to_error(input, Error::NOPOINTER), id);
       iarg += 2;
     } else {
       error->all(FLERR, iarg, "Fix gear: unknown keyword {}", arg[iarg]);
     }
   }
 
-  if (stability_hint.empty()) stability_hint = how_to_warn("", id);
   c = gear::corrector(order, law);
   nvalues = (order - 1) * 3;
   time_integrate = 1;
@@ -291,15 +282,31 @@ double FixGear::damping_ratio(double omega) const
   return all * force->ftm2v;
 }
 
+// the highest frequency of the bond network, from every bond style that offers it through
+// extract("omega_max") (bond_style spring/weibull does; in bond_style hybrid, each sub-style
+// asked); 0 when none does
+double FixGear::bonds_omega_max() const
+{
+  std::vector<Bond *> styles;
+  if (auto *hybrid = dynamic_cast<BondHybrid *>(force->bond))
+    styles.assign(hybrid->styles, hybrid->styles + hybrid->nstyles);
+  else if (force->bond)
+    styles.push_back(force->bond);
+  double most = 0.0;
+  for (Bond *style : styles) {
+    int dim = -1;
+    const auto *omega = static_cast<double *>(style->extract("omega_max", dim));
+    if (omega && dim == 0 && *omega > most) most = *omega;
+  }
+  return most;
+}
+
 void FixGear::check_timestep()
 {
-  Bond *bond = force->bond_match("spring/weibull");
-  if (!bond) return;
-  int dim = -1;
-  const auto *omega = static_cast<double *>(bond->extract("omega_max", dim));
-  if (!omega || dim != 0 || !(*omega > 0.0)) return;
-  const double zeta = damping_ratio(*omega);
-  const double limit = (double) gear::stability_limit(order, law, zeta) / *omega;
+  const double omega_max = bonds_omega_max();
+  if (!(omega_max > 0.0)) return;
+  const double zeta = damping_ratio(omega_max);
+  const double limit = (double) gear::stability_limit(order, law, zeta) / omega_max;
   const double dt = update->dt;
   const std::string damping = zeta > 0.0 ? fmt::format("damping ratio {:.4g} from fix viscous", zeta)
                                          : std::string("undamped");
@@ -308,14 +315,15 @@ void FixGear::check_timestep()
                    "Fix gear {}: order {} c0 {} is stable for timestep < {:.6g} ({}; highest "
                    "frequency of the bonds omega_max = {:.6g})\n",
                    id, order, law == gear::ForceLaw::position ? "position" : "velocity", limit,
-                   damping, *omega);
+                   damping, omega_max);
   reported_limit = limit;
   if (dt > limit && stability_error)
     error->all(FLERR, Error::NOLASTLINE,
                "Fix gear {}: timestep {} is beyond the stability limit {:.6g} of the order {} "
-               "scheme for this bond network (omega_max = {:.6g}, from bond style "
-               "spring/weibull; {}): use timestep < {:.4g}, or run anyway with {}",
-               id, dt, limit, order, *omega, damping, 0.9 * limit, stability_hint);
+               "scheme for this bond network (omega_max = {:.6g}, from the bond style; {}): use "
+               "timestep < {:.4g}, or run anyway with fix {} ... stability warn (a deck that "
+               "sets the keyword from a variable: -var name warn)",
+               id, dt, limit, order, omega_max, damping, 0.9 * limit, id);
   if (dt > 0.9 * limit && comm->me == 0)
     error->warning(FLERR,
                    "Fix gear {}: timestep {} is {:.0f} % of the stability limit {:.6g} of the "

@@ -72,7 +72,6 @@ class FixGear : public Fix {
   int reset_flag;           // 1: re-initialise the derivatives at the start of every run
   int stability_error;      // 1: a timestep past the estimated stability limit is an error
   double reported_limit;    // the limit last written to the log (reported again when it changes)
-  std::string stability_hint;    // what the user types to run past the limit anyway
   pyrocrack::gear::ForceLaw law;
   std::array<double, pyrocrack::gear::max_values> c;
 
@@ -98,6 +97,7 @@ class FixGear : public Fix {
   bool finiteness_check_due() const;
   void check_finite();
   double damping_ratio(double omega) const;
+  double bonds_omega_max() const;
   bigint moved_since_last_run();
   void rescale(double);
   template <int N, int DIM> void predict();

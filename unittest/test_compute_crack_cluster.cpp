@@ -267,6 +267,13 @@ TEST_F(ComputeCrackClusterTest, Errors)
                       "cut must be in .0, 1., not 0");
   EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom through maybe"),
                       "Expected boolean parameter instead of 'maybe'");
+  // issue 28: accepted in silence before (the notched deck then counted 3 cracks for 1)
+  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom top"),
+                      "sides top and bottom name the same group top");
+  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom top bottom"),
+                      "keyword top is given twice");
+  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom bin 1e9"),
+                      "bin 1000000000 is wider than the box along x");
 
   command("compute cc all crack/cluster top top bottom bottom");
   EXPECT_LAMMPS_ERROR(command("run 0 post no"),
@@ -305,6 +312,14 @@ TEST_F(ComputeCrackClusterTest, Errors)
   command("compute cc all crack/cluster top top bottom bottom stretch v_nothing");
   EXPECT_LAMMPS_ERROR(command("run 0 post no"), "variable nothing for stretch does not exist");
   command("uncompute cc");
+  // the issue's command: the type list after interface ends at stretch (it read "stretch" as a
+  // type range before)
+  command("variable held equal 0.0");
+  command("compute cc all crack/cluster matrix 1 stretch v_held interface 3 top top bottom bottom "
+          "left left right right");
+  command("uncompute cc");
+  command("compute cc all crack/cluster interface 3 stretch v_held top top bottom bottom");
+  command("uncompute cc");
   command("variable given index 0.01");
   command("compute cc all crack/cluster top top bottom bottom stretch v_given");
   EXPECT_LAMMPS_ERROR(command("run 0 post no"), "variable given for stretch is not equal-style");
@@ -338,10 +353,11 @@ TEST_F(ComputeCrackClusterTest, Errors)
     mass 1 1.0
     create_atoms 1 single 1 1 1
     group top id 1
+    group bottom id 1
     bond_style spring/weibull seed 5
     bond_coeff 1 spring 100 1 4 1.0 0.4 broken 2
     bond_coeff 2 contact 100 0.5
-    compute cc all crack/cluster top top bottom top
+    compute cc all crack/cluster top top bottom bottom
   )");
   EXPECT_LAMMPS_ERROR(command("run 0 post no"), "requires a 2d simulation");
 }

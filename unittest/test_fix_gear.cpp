@@ -142,6 +142,9 @@ TEST_F(FixGearTest, SyntaxErrors)
   EXPECT_LAMMPS_ERROR(command("fix bad all gear reset maybe"), "boolean");
   EXPECT_LAMMPS_ERROR(command("fix bad all gear damping 0.1"), "Fix gear: unknown keyword damping");
   EXPECT_LAMMPS_ERROR(command("fix bad all gear order 4 4"), "Fix gear: unknown keyword 4");
+  // the last one used to win in silence
+  EXPECT_LAMMPS_ERROR(command("fix bad all gear order 4 order 2"),
+                      "Fix gear: keyword order is given twice");
   EXPECT_LAMMPS_ERROR(command("fix bad all gear stability maybe"),
                       "Fix gear: stability must be error or warn, not maybe");
 }
@@ -485,17 +488,11 @@ TEST_F(FixGearTest, TimestepPastTheLatticeLimitIsAnError)
     lattice(args, 1.01 * damped);
     EXPECT_LAMMPS_ERROR(command("run 10"),
                         fmt::format("timestep .* is beyond the stability limit {:.6g} of the "
-                                    "order 4 scheme .*omega_max = {:.6g}, from bond style "
-                                    "spring/weibull; damping ratio {:.4g} from fix viscous\\): "
+                                    "order 4 scheme .*omega_max = {:.6g}, from the bond "
+                                    "style; damping ratio {:.4g} from fix viscous\\): "
                                     "use timestep < .*, or run anyway with fix int \\.\\.\\. "
                                     "stability warn",
                                     damped, omega, zeta));
-    // a deck that sets the keyword from a variable is told the variable
-    lattice(args, 1.01 * damped);
-    command("variable check index error");
-    command("unfix int");
-    command("fix int all gear " + args + " stability ${check}");
-    EXPECT_LAMMPS_ERROR(command("run 10"), "or run anyway with -var check warn");
     EXPECT_GT(growth(args + " stability warn", 1.02 * damped), 1e6) << law_name(law);
     EXPECT_LT(growth(args, 0.98 * damped), 10.0) << law_name(law);
   }
