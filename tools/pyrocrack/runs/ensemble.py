@@ -335,9 +335,23 @@ def index_variables(deck):
     return set(deck_defaults(read_text(deck)))
 
 
+# the variables the runner itself passes: each sample's seed, and the restart file to resume from
+RUNNER_VARIABLES = {
+    "seed": "the runner passes each sample's seed from --seeds (-var seed S); give --seeds "
+            "instead",
+    "resume": "the runner passes it itself when it resumes an interrupted sample (its newest "
+              "whole restart file)",
+}
+
+
 def check_variables(deck, variables):
     """A --var the deck does not define as an index variable would be defined by lmp -var and
-    then never read: LAMMPS says nothing, and the sample would run with the deck's value."""
+    then never read: LAMMPS says nothing, and the sample would run with the deck's value. The
+    runner's own variables (seed, resume) are refused: a --var seed=5 was recorded in
+    sample.json while LAMMPS ran the seed of --seeds (issue 28, item 6)."""
+    for name, why in RUNNER_VARIABLES.items():
+        if name in variables:
+            raise InputError(f"--var {name}={variables[name]}: {why}")
     known = index_variables(deck)
     unknown = sorted(set(variables) - known)
     if unknown:
