@@ -72,8 +72,20 @@ TEST(WeibullLaw, QuantileInvertsCdf)
   for (double m : {1.0, 2.0, 4.0, 10.0})
     for (double u : {1e-12, 0.01, 0.3, 0.5, 0.9, 1.0 - 1e-12})
       EXPECT_NEAR(weibull_cdf(weibull_quantile(u, 2.5, m), 2.5, m), u, 1e-12);
-  // characteristic strength: P(F0) = 1 - 1/e for every modulus
-  for (double m : {2.0, 4.0, 10.0}) EXPECT_NEAR(weibull_cdf(3.0, 3.0, m), 1.0 - std::exp(-1.0), 1e-15);
+}
+
+// the package's quantile at points where the law's value is known by hand: P(F0) = 1 - 1/e for
+// every modulus (the characteristic strength), P(5 F0 / 4) = 1 - exp(-(5/4)^m) and
+// P(F0 / 2) = 1 - exp(-2^-m) (points where u is not so close to 1 that its rounding dominates)
+TEST(WeibullLaw, QuantileAtKnownPoints)
+{
+  for (double m : {1.0, 2.0, 4.0, 10.0}) {
+    EXPECT_NEAR(weibull_quantile(1.0 - std::exp(-1.0), 3.0, m), 3.0, 1e-14) << "m = " << m;
+    EXPECT_NEAR(weibull_quantile(-std::expm1(-std::pow(1.25, m)), 3.0, m), 3.75, 1e-12)
+        << "m = " << m;
+    EXPECT_NEAR(weibull_quantile(-std::expm1(-std::pow(2.0, -m)), 3.0, m), 1.5, 1e-13)
+        << "m = " << m;
+  }
 }
 
 // Kolmogorov-Smirnov at the 1% level on the 3e4 bonds of a lattice, for several moduli.
@@ -92,11 +104,21 @@ TEST(WeibullLaw, LatticeThresholdsFollowTheLaw)
     }
 }
 
-TEST(RestLength, PaperFormula)
+// the paper's Eq. Kantenlange2 by what it says, not by its formula: the fibre core 2 r_f does not
+// shrink, the matrix between the fibres' surfaces shrinks by the strain, linearly
+TEST(RestLength, CoreKeepsMatrixShrinks)
 {
   const double s = 1.0, rf = 0.4067;    // the flagship's fibre radius (v_f = 0.6)
-  EXPECT_DOUBLE_EQ(rest_length(s, 2 * rf, 0.0), s);
-  EXPECT_DOUBLE_EQ(rest_length(s, 2 * rf, 1.0), 2 * rf);
-  EXPECT_DOUBLE_EQ(rest_length(s, 2 * rf, 0.25), 2 * rf + 0.75 * (s - 2 * rf));
-  EXPECT_GT(rest_length(s, 2 * rf, -0.1), s);    // negative strain expands
+  const double core = 2 * rf, gap = s - core;
+  EXPECT_DOUBLE_EQ(rest_length(s, core, 0.0), s);       // unstrained: the lattice spacing
+  EXPECT_DOUBLE_EQ(rest_length(s, core, 1.0), core);    // the whole matrix gone: fibres touch
+  for (double eps : {-0.1, 0.02, 0.06, 0.5}) {
+    // the matrix strain is the relative shrinkage of the gap between the fibre surfaces
+    const double matrix = rest_length(s, core, eps) - core;
+    EXPECT_NEAR((gap - matrix) / gap, eps, 1e-15) << "eps = " << eps;
+    // linear: the midpoint's rest length is the mean of its neighbours'
+    EXPECT_NEAR(rest_length(s, core, eps),
+                0.5 * (rest_length(s, core, eps - 0.01) + rest_length(s, core, eps + 0.01)), 1e-15);
+  }
+  EXPECT_GT(rest_length(s, core, -0.1), s);    // negative strain expands
 }

@@ -8,6 +8,8 @@ import math
 import pathlib
 import random
 
+import pytest
+
 import harness
 from crack_lattice import BROKEN, INTERFACE, MATRIX, SIDE_INTERFACE, Lattice
 from pyrocrack.analysis import crack_reference as ref
@@ -45,16 +47,24 @@ fix profile all ave/time 1 1 1 c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] c_cc[6] m
 run 0
 """
 
-failures = []
+class Checks:
+    """Collects a test's failures, so that one run reports every mismatch (asserted at its end)."""
+
+    def __init__(self):
+        self.failures = []
+
+    def __call__(self, condition, message):
+        if not condition:
+            self.failures.append(message)
+            print("FAIL:", message)
+        else:
+            print("ok:", message)
 
 
-def check(condition, message):
-    """Collect the failures, so that one run reports every mismatch (asserted at the end)."""
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
-    else:
-        print("ok:", message)
+@pytest.fixture
+def check():
+    """A fresh collector per test: one test's failures do not fail the others."""
+    return Checks()
 
 
 def close(a, b, tol=1e-9):
@@ -138,7 +148,7 @@ def reference(lat, data_path, matrix, interface, **kwargs):
                        periodic=xbounds if lat.periodic else None, **kwargs)
 
 
-def compare(name, got, want):
+def compare(check, name, got, want):
     vector, local, peratom, profile = got
     check(len(vector) == len(ref.VECTOR), f"{name}: global vector has {len(ref.VECTOR)} entries")
     bad = [f"{k}={v!r} (reference {want['vector'][k]!r})" for k, v in zip(ref.VECTOR, vector)
@@ -157,7 +167,7 @@ def compare(name, got, want):
     check(same, f"{name}: the profile along x ({len(profile)} bins) equals the reference")
 
 
-def identical(name, got, first):
+def identical(check, name, got, first):
     """The profile, the relief count and the load of another rank count, to the last bit."""
     check(got[3] == first[3] or all(
         all(a == b or (math.isnan(a) and math.isnan(b)) for a, b in zip(g, w))
@@ -167,7 +177,7 @@ def identical(name, got, first):
         check(got[0][k] == first[0][k], f"{name}: {entry} has the same bits as on 1 rank")
 
 
-def test_crack_cluster_equals_the_reference_at_1_2_4_ranks():
+def test_crack_cluster_equals_the_reference_at_1_2_4_ranks(check):
     rng = random.Random(2024)
     lat = scene_open(rng)
     options = "interface 2 3 top gtop bottom gbottom left gleft right gright"
@@ -181,16 +191,16 @@ def test_crack_cluster_equals_the_reference_at_1_2_4_ranks():
     check(v["ncracks"] == 11, f"reference: 11 cracks ({v['ncracks']})")
     check(v["nopen"] == 6, f"reference: 6 open cracks ({v['nopen']})")
     for name, got in results.items():
-        compare(name, got, want)
-        identical(name, got, results["open_np1_xx1"])
+        compare(check, name, got, want)
+        identical(check, name, got, results["open_np1_xx1"])
 
     got = run_case("open_newton_off", lat, 2, "1 2 1", options, newton_bond="off")
-    compare("open_newton_off", got, want)
+    compare(check, "open_newton_off", got, want)
 
     options = ("matrix 1 interface 2 top gtop bottom gbottom left gleft right gright "
                "outside top bottom thickness 9 length 40")
     got = run_case("open_options", lat, 2, "2 1 1", options)
-    compare("open_options", got, reference(lat, "open_options/lattice.data", matrix={MATRIX},
+    compare(check, "open_options", got, reference(lat, "open_options/lattice.data", matrix={MATRIX},
                                            interface={INTERFACE}, outside={"top", "bottom"},
                                            thickness=9.0, length=40.0))
 
@@ -200,9 +210,9 @@ def test_crack_cluster_equals_the_reference_at_1_2_4_ranks():
         name = f"periodic_np{nprocs}"
         got = run_case(name, lat, nprocs, grid, options)
         want = reference(lat, f"{name}/lattice.data", matrix={MATRIX}, interface={INTERFACE})
-        compare(name, got, want)
+        compare(check, name, got, want)
         first = got if nprocs == 1 else first
-        identical(name, got, first)
+        identical(check, name, got, first)
     check(want["vector"]["nseg_cluster"] >= 1, "reference: the crack across the periodic boundary spans")
 
     # the paper's rules on a pattern with bridged cracks, ladders and damage along the interfaces
@@ -214,9 +224,9 @@ def test_crack_cluster_equals_the_reference_at_1_2_4_ranks():
         got = run_case(name, lat, nprocs, grid, options)
         want = reference(lat, f"{name}/lattice.data", matrix={MATRIX},
                          interface={INTERFACE, SIDE_INTERFACE}, join="rhombus", span="reach")
-        compare(name, got, want)
+        compare(check, name, got, want)
         first = got if nprocs == 1 else first
-        identical(name, got, first)
+        identical(check, name, got, first)
     strict = reference(lat, f"{name}/lattice.data", matrix={MATRIX},
                        interface={INTERFACE, SIDE_INTERFACE})
 
@@ -233,7 +243,7 @@ def test_crack_cluster_equals_the_reference_at_1_2_4_ranks():
           "reference: damage along the interface rows merges two segmentation cracks into one "
           f"by the strict rules ({strict['vector']['nseg_cluster']} < {want['vector']['nseg_cluster']})")
 
-    assert not failures, "\n".join(failures)
+    assert not check.failures, "\n".join(check.failures)
 
 
 if __name__ == "__main__":

@@ -8,6 +8,8 @@ import math
 import pathlib
 import random
 
+import pytest
+
 import harness
 from crack_lattice import BROKEN, INTERFACE, MATRIX, SIDE_INTERFACE, Lattice
 from pyrocrack.analysis import crack_reference as ref
@@ -66,15 +68,24 @@ min_style cg
 minimize 0.0 1e-12 50000 500000
 """
 
-failures = []
+class Checks:
+    """Collects a test's failures, so that one run reports every mismatch (asserted at its end)."""
+
+    def __init__(self):
+        self.failures = []
+
+    def __call__(self, condition, message):
+        if not condition:
+            self.failures.append(message)
+            print("FAIL:", message)
+        else:
+            print("ok:", message)
 
 
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAIL:", message)
-    else:
-        print("ok:", message)
+@pytest.fixture
+def check():
+    """A fresh collector per test: one test's failures do not fail the others."""
+    return Checks()
 
 
 def bar_groups(lat):
@@ -217,7 +228,7 @@ def close(a, b, tol=1e-9):
     return (math.isnan(a) and math.isnan(b)) or abs(a - b) <= tol * max(1.0, abs(a), abs(b))
 
 
-def test_hand_made_patterns_have_their_counts():
+def test_hand_made_patterns_have_their_counts(check):
     nseg, load = ref.VECTOR.index("nseg"), ref.VECTOR.index("load")
     for name, (lat, want) in patterns().items():
         want_inclined, want_vertical = want if isinstance(want, tuple) else (want, want)
@@ -253,7 +264,7 @@ def test_hand_made_patterns_have_their_counts():
             bottom = min(row[1] for row in profile if not math.isnan(row[1]))
             check(bottom < 0.05, f"through: the load falls to {bottom:.3g} of the undamaged at "
                   "the crack")
-    assert not failures, "\n".join(failures)
+    assert not check.failures, "\n".join(check.failures)
 
 
 def periodic_ply(folder):
@@ -276,7 +287,7 @@ def last_thermo(log):
     return [float(v) for v in lines[header + 1].split()[1:]]
 
 
-def test_undamaged_ply_carries_the_undamaged_load():
+def test_undamaged_ply_carries_the_undamaged_load(check):
     """Periodic in x, no side bars: the ply shrinks freely in y, its diagonals rest, and each
     horizontal spring carries k (r0 - l0): n = 1 and e = 0 in every bin."""
     lat, workdir, groups = periodic_ply("undamaged_periodic")
@@ -290,14 +301,14 @@ def test_undamaged_ply_carries_the_undamaged_load():
     worst = max(abs(row[1] - 1.0) for row in profile)
     check(worst < 1e-6 and all(abs(row[3]) < 1e-6 for row in profile) and len(profile) == NX,
           f"periodic, undamaged: n = 1 in every bin (worst {worst:.2g}) and e = 0")
-    assert not failures, "\n".join(failures)
+    assert not check.failures, "\n".join(check.failures)
 
 
 # the x-strain the shrinkage EPS imposes on the held ply: the same load as a stretch of the bars
 STRETCH = (1.0 - RCORE / R0) * EPS
 
 
-def test_patterns_under_tension_have_the_counts_of_the_shrinkage():
+def test_patterns_under_tension_have_the_counts_of_the_shrinkage(check):
     """The bars stretched by STRETCH with no shrinkage load the ply as the shrinkage EPS does (in
     linear elasticity the two differ by the free shrinkage, a stress-free field; only the side
     bars, which the shrinkage would shorten in y, see a difference): the same counts, and the
@@ -319,10 +330,10 @@ def test_patterns_under_tension_have_the_counts_of_the_shrinkage():
               close(values[stress], v["stress"], 1e-7),
               f"tension, {name}: load {values[load]:.9f}, stress {values[stress]:.9g} and count "
               f"equal the reference ({v['load']:.9f}, {v['stress']:.9g}, {v['nseg']})")
-    assert not failures, "\n".join(failures)
+    assert not check.failures, "\n".join(check.failures)
 
 
-def test_stretched_periodic_ply_carries_E_times_its_strain():
+def test_stretched_periodic_ply_carries_E_times_its_strain(check):
     """Periodic in x, no side bars, no shrinkage, the box and every atom stretched by STRETCH
     along x: uniaxial stress. Each horizontal spring carries k r0 STRETCH and the diagonals rest
     (nu = 1/3): n = 1, e = 0, and the mean axial stress (element 33) is E STRETCH with E =
@@ -351,10 +362,10 @@ def test_stretched_periodic_ply_carries_E_times_its_strain():
     want = 2.0 * 100.0 / math.sqrt(3.0) * STRETCH / (1.0 - STRETCH / 3.0)
     check(abs(got / want - 1.0) < 10.0 * STRETCH ** 2,
           f"periodic, stretched: stress {got:.9g} = E stretch / (1 - nu stretch) {want:.9g}")
-    assert not failures, "\n".join(failures)
+    assert not check.failures, "\n".join(check.failures)
 
 
-def test_same_bits_at_1_2_4_ranks():
+def test_same_bits_at_1_2_4_ranks(check):
     lat = patterns()["two through-cracks half a thickness apart"][0]
     lat.break_random(0.05, random.Random(5))
     run("ranks_relax", lat)
@@ -374,7 +385,7 @@ def test_same_bits_at_1_2_4_ranks():
                 all(a == b or (math.isnan(a) and math.isnan(b)) for a, b in zip(g, w))
                 for g, w in zip(got[k], first[k]))
             check(same, f"{nprocs} ranks ({grid}): {what} has the same bits")
-    assert not failures, "\n".join(failures)
+    assert not check.failures, "\n".join(check.failures)
 
 
 def delamination_patterns():
@@ -404,7 +415,7 @@ def delamination_patterns():
     return out
 
 
-def test_delaminations_are_long_debonds_beside_a_crack():
+def test_delaminations_are_long_debonds_beside_a_crack(check):
     ndelam = ref.VECTOR.index("ndelam")
     for name, (lat, want, side) in delamination_patterns().items():
         folder = "delamination_" + name.replace(" ", "_").replace(",", "").replace("'", "")
@@ -425,4 +436,4 @@ def test_delaminations_are_long_debonds_beside_a_crack():
                                   if a in k))
             check(abs(length - debonded) <= 1.0 and close(fraction, length / (2 * (NX - 1)), 1e-3),
                   f"{name}: length {length:.3g} against {debonded} debonded fibres")
-    assert not failures, "\n".join(failures)
+    assert not check.failures, "\n".join(check.failures)
