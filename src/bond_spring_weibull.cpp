@@ -183,7 +183,8 @@ void BondSpringWeibull::coeff(int narg, char **arg)
   if (law == "spring") {
     if (narg != 9 && narg != 11)
       error->all(FLERR,
-                 "Bond style spring/weibull: bond_coeff spring expects: T spring k F0 m r0 rcore broken Tb "
+                 "Bond style spring/weibull: bond_coeff spring expects: T spring k F0 m r0 rcore "
+                 "broken Tb "
                  "[eps e] ({} arguments given)",
                  narg);
     const double k_one = utils::numeric(FLERR, arg[2], false, lmp);
@@ -192,14 +193,16 @@ void BondSpringWeibull::coeff(int narg, char **arg)
     const double r0_one = utils::numeric(FLERR, arg[5], false, lmp);
     const double rcore_one = utils::numeric(FLERR, arg[6], false, lmp);
     if (strcmp(arg[7], "broken") != 0)
-      error->all(FLERR, 7, "Bond style spring/weibull: bond_coeff spring expects keyword 'broken', not '{}'",
+      error->all(FLERR, 7,
+                 "Bond style spring/weibull: bond_coeff spring expects keyword 'broken', not '{}'",
                  arg[7]);
     // a number or a bond type label (labelmap), as LAMMPS commands take bond types
     const int broken_one = utils::expand_type_int(FLERR, arg[8], Atom::BOND, lmp);
     double eps_one = 0.0;
     if (narg == 11) {
       if (strcmp(arg[9], "eps") != 0)
-        error->all(FLERR, 9, "Bond style spring/weibull: unknown bond_coeff spring keyword {}", arg[9]);
+        error->all(FLERR, 9, "Bond style spring/weibull: unknown bond_coeff spring keyword {}",
+                   arg[9]);
       eps_one = utils::numeric(FLERR, arg[10], false, lmp);
     }
     if (k_one <= 0.0) error->all(FLERR, 2, "Bond style spring/weibull: k must be > 0");
@@ -235,7 +238,8 @@ void BondSpringWeibull::coeff(int narg, char **arg)
   } else if (law == "contact") {
     if (narg != 4)
       error->all(FLERR,
-                 "Bond style spring/weibull: bond_coeff contact expects: Tb contact kc d ({} arguments given)",
+                 "Bond style spring/weibull: bond_coeff contact expects: Tb contact kc d ({} "
+                 "arguments given)",
                  narg);
     const double kc_one = utils::numeric(FLERR, arg[2], false, lmp);
     const double d_one = utils::numeric(FLERR, arg[3], false, lmp);
@@ -250,7 +254,8 @@ void BondSpringWeibull::coeff(int narg, char **arg)
       setflag[i] = 1;
     }
   } else {
-    error->all(FLERR, 1, "Bond style spring/weibull: unknown bond_coeff law '{}': expected spring or contact",
+    error->all(FLERR, 1,
+               "Bond style spring/weibull: unknown bond_coeff law '{}': expected spring or contact",
                law);
   }
   thresholds_stale = 1;
@@ -268,9 +273,10 @@ void BondSpringWeibull::init_style()
     if (law_of[i] != SPRING) continue;
     const int tb = broken_type[i];
     if (law_of[tb] != CONTACT)
-      error->all(FLERR,
-                 "Bond style spring/weibull: broken type {} of spring type {} is not a contact type", tb,
-                 i);
+      error->all(
+          FLERR,
+          "Bond style spring/weibull: broken type {} of spring type {} is not a contact type", tb,
+          i);
     if (spring_of_broken[tb])
       error->all(FLERR,
                  "Bond style spring/weibull: spring types {} and {} share the broken type {}; each "
@@ -296,14 +302,16 @@ void BondSpringWeibull::update_rest_lengths()
   for (int i = 1; i <= atom->nbondtypes; i++) {
     if (law_of[i] == SPRING) {
       if (rcore[i] < 0.0 || rcore[i] >= r0[i])
-        error->all(FLERR,
-                   "Bond style spring/weibull: type {} has r0 = {} and rcore = {}; need 0 <= rcore < r0",
-                   i, r0[i], rcore[i]);
+        error->all(
+            FLERR,
+            "Bond style spring/weibull: type {} has r0 = {} and rcore = {}; need 0 <= rcore < r0",
+            i, r0[i], rcore[i]);
       l0[i] = pyrocrack::rest_length(r0[i], rcore[i], eps[i]);
       if (l0[i] <= 0.0)
-        error->all(FLERR,
-                   "Bond style spring/weibull: eps = {} of type {} gives a non-positive rest length {}",
-                   eps[i], i, l0[i]);
+        error->all(
+            FLERR,
+            "Bond style spring/weibull: eps = {} of type {} gives a non-positive rest length {}",
+            eps[i], i, l0[i]);
     }
     kernel_law[i].law = law_of[i];
     kernel_law[i].stiffness = law_of[i] == SPRING ? k[i] : kc[i];

@@ -164,9 +164,10 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
     Compute(lmp, narg, arg), bond(nullptr), side_bit{}, outside(0u), outside_given(false),
     thickness_user(0.0), length_user(0.0), periodic_x(false), span_rule(SPAN_INSIDE),
     join_rhombus(false), segmentation_rule(SEG_RELIEF), bin_wanted(0.0), bins_unknown(false),
-    incline(MY_PI / 3.0), delamination_length(0.5), stretch_var(-1), row_count(1), analysed_step(-1), nmax(0),
-    maxbond(0), nstored(nullptr), stored_partner(nullptr), stored_type(nullptr), crack_of_atom(nullptr), maxlocal(0),
-    local_rows(nullptr), nlocal_rows(0), local_rows_current(false), profile_rows(nullptr)
+    incline(MY_PI / 3.0), delamination_length(0.5), stretch_var(-1), row_count(1),
+    analysed_step(-1), nmax(0), maxbond(0), nstored(nullptr), stored_partner(nullptr),
+    stored_type(nullptr), crack_of_atom(nullptr), maxlocal(0), local_rows(nullptr), nlocal_rows(0),
+    local_rows_current(false), profile_rows(nullptr)
 {
   if (atom->avec->bonds_allow == 0)
     error->all(FLERR, "Compute crack/cluster: requires an atom style with bonds");
@@ -233,8 +234,8 @@ void ComputeCrackCluster::choose_bins()
 {
   double wanted = bin_wanted;
   if (wanted == 0.0) {
-    wanted = largest_spacing(
-        dynamic_cast<BondSpringWeibull *>(force->bond_match("spring/weibull")), atom->nbondtypes);
+    wanted = largest_spacing(dynamic_cast<BondSpringWeibull *>(force->bond_match("spring/weibull")),
+                             atom->nbondtypes);
     // without it init() stops: with the bond style's message, or this one
     bins_unknown = wanted <= 0.0;
     if (bins_unknown) wanted = 1.0;
@@ -256,8 +257,9 @@ void ComputeCrackCluster::count_rows()
   if (!side_group[LEFT].empty()) {
     row_count = (int) group->count(group->find(side_group[LEFT]));
   } else {
-    const double per_row = 0.5 * (group->count(group->find(side_group[TOP])) +
-                                  group->count(group->find(side_group[BOTTOM])));
+    const double per_row = 0.5 *
+        (group->count(group->find(side_group[TOP])) +
+         group->count(group->find(side_group[BOTTOM])));
     row_count = per_row > 0.0 ? (int) std::lround(group->count(igroup) / per_row) : 1;
   }
   row_count = std::max(1, row_count);
@@ -448,8 +450,8 @@ void ComputeCrackCluster::parse_span(int &iarg, int narg, char **arg)
 
 void ComputeCrackCluster::parse_segmentation(int &iarg, int narg, char **arg)
 {
-  segmentation_rule =
-      choice_of(iarg, narg, arg, {"relief", "cluster"}) == 0 ? SEG_RELIEF : SEG_CLUSTER;
+  segmentation_rule = choice_of(iarg, narg, arg, {"relief", "cluster"}) == 0 ? SEG_RELIEF
+                                                                             : SEG_CLUSTER;
   iarg += 2;
 }
 
@@ -472,9 +474,9 @@ void ComputeCrackCluster::parse_relief_fraction(int &iarg, int narg, char **arg)
   if (value <= 0.0 || value > 1.0)
     error->all(FLERR, iarg + 1, "Compute crack/cluster: {} must be in (0, 1], not {}", arg[iarg],
                value);
-  (strcmp(arg[iarg], "relaxed") == 0 ? relief.relaxed
+  (strcmp(arg[iarg], "relaxed") == 0     ? relief.relaxed
        : strcmp(arg[iarg], "share") == 0 ? relief.share
-                                          : relief.cut) = value;
+                                         : relief.cut) = value;
   iarg += 2;
 }
 
@@ -1019,8 +1021,10 @@ double ComputeCrackCluster::held_stretch()
   if (stretch_var < 0) return 0.0;
   const double value = input->variable->compute_equal(stretch_var);
   if (!std::isfinite(value) || value <= -1.0)
-    error->all(FLERR, "Compute crack/cluster: stretch variable {} is {}: it must be a finite "
-               "strain > -1", stretch_name, value);
+    error->all(FLERR,
+               "Compute crack/cluster: stretch variable {} is {}: it must be a finite "
+               "strain > -1",
+               stretch_name, value);
   return value;
 }
 
@@ -1045,13 +1049,17 @@ void ComputeCrackCluster::deposit_profile(int i, int j, int type)
   const double scale = work.force_scale;
   auto &sums = work.profile;
   bool fits = true;
-  const auto add = [&](int index, double value) { fits &= sums.add(index, value); };
+  const auto add = [&](int index, double value) {
+    fits &= sums.add(index, value);
+  };
 
   const double carried = load::axial_force(bond->tension(type, r), delta[0], r) / scale;
-  bins.for_each_overlap(xa, xb,
-                        [&](int b, double f) { add(PROFILE_SUMS * b + P_CARRIED, carried * f); });
+  bins.for_each_overlap(xa, xb, [&](int b, double f) {
+    add(PROFILE_SUMS * b + P_CARRIED, carried * f);
+  });
   if (load::is_horizontal(delta[0], delta[1])) {
-    const double undamaged = load::undamaged_tension(bond->spring_stiffness(spring), r0, l0) / scale;
+    const double undamaged =
+        load::undamaged_tension(bond->spring_stiffness(spring), r0, l0) / scale;
     const double middle = 0.5 * (xa + xb);
     bins.for_each_overlap(middle - 0.5 * r0, middle + 0.5 * r0, [&](int b, double f) {
       add(PROFILE_SUMS * b + P_UNDAMAGED, undamaged * f);
@@ -1066,8 +1074,10 @@ void ComputeCrackCluster::deposit_profile(int i, int j, int type)
     });
   }
   if (!fits)
-    error->one(FLERR, "Compute crack/cluster: the spring between atoms {} and {} is too long or "
-               "too loaded for the profile (length {})", atom->tag[i], atom->tag[j], r);
+    error->one(FLERR,
+               "Compute crack/cluster: the spring between atoms {} and {} is too long or "
+               "too loaded for the profile (length {})",
+               atom->tag[i], atom->tag[j], r);
 }
 
 /* ----------------------------------------------------------------------
@@ -1102,8 +1112,8 @@ void ComputeCrackCluster::find_delaminations(double t)
     }
     const int row = side == 0 ? work.last_row : work.first_row;
     work.delaminations[side] =
-        delam::delaminations(delam::debonds(intact, broken, bins), work.relief, row,
-                             work.first_row, work.last_row, delamination_length * t, bins);
+        delam::delaminations(delam::debonds(intact, broken, bins), work.relief, row, work.first_row,
+                             work.last_row, delamination_length * t, bins);
   }
 }
 
@@ -1150,18 +1160,18 @@ void ComputeCrackCluster::reduce_profile()
     const double undamaged = sums.value(PROFILE_SUMS * b + P_UNDAMAGED);
     // at zero strain the ply is undamaged and held, the limits of both ratios
     work.load[b] = undamaged > 0.0 ? sums.value(PROFILE_SUMS * b + P_CARRIED) / undamaged : 1.0;
-    work.strain[b] = shrinkage_sum[b] > 0 ? (double) strain_sum[b] / (double) shrinkage_sum[b] : 0.0;
+    work.strain[b] = shrinkage_sum[b] > 0 ? (double) strain_sum[b] / (double) shrinkage_sum[b]
+                                          : 0.0;
     load[b] = work.load[b];
   }
   if (work.last_row < work.first_row) {
     work.relief.clear();    // no ply
     return;
   }
-  const int shifts = pyrocrack::load::max_shift(incline, work.first_row, work.last_row,
-                                                rows.height, bins.width);
-  work.relief = pyrocrack::load::inclined_relief_cracks(row_strain, row_shrinkage, load, bins,
-                                                        work.first_row, work.last_row, shifts,
-                                                        relief);
+  const int shifts =
+      pyrocrack::load::max_shift(incline, work.first_row, work.last_row, rows.height, bins.width);
+  work.relief = pyrocrack::load::inclined_relief_cracks(
+      row_strain, row_shrinkage, load, bins, work.first_row, work.last_row, shifts, relief);
 }
 
 /* ----------------------------------------------------------------------
@@ -1427,8 +1437,8 @@ double ComputeCrackCluster::memory_usage()
   return (double) nmax *
       (4.0 * sizeof(double) + sizeof(int) + maxbond * (sizeof(tagint) + sizeof(int))) +
       (double) maxlocal * NLOCAL_COLS * sizeof(double) +
-      (double) crack_atoms.capacity() * sizeof(int) + (double) bins.count * NARRAY_COLS * sizeof(double) +
-      work.memory_usage();
+      (double) crack_atoms.capacity() * sizeof(int) +
+      (double) bins.count * NARRAY_COLS * sizeof(double) + work.memory_usage();
 }
 
 double ComputeCrackCluster::Workspace::memory_usage() const

@@ -85,8 +85,8 @@ class ComputeCrackCluster : public Compute {
   // segmentation relief (the default): openings between stretches of ply they relieved, from
   // the strain profile; cluster: the crack clusters that span (span and join decide)
   enum SegmentationRule { SEG_RELIEF, SEG_CLUSTER } segmentation_rule;
-  double bin_wanted;         // profile bin width as given, 0: the lattice spacing
-  bool bins_unknown;         // no lattice spacing when the compute was defined
+  double bin_wanted;                 // profile bin width as given, 0: the lattice spacing
+  bool bins_unknown;                 // no lattice spacing when the compute was defined
   pyrocrack::load::Relief relief;    // its thresholds (pyrocrack::load::relieves)
   double incline;                    // the inclined cuts' largest angle from the vertical (rad)
   double delamination_length;        // a delamination's least length, in ply thicknesses
@@ -95,8 +95,8 @@ class ComputeCrackCluster : public Compute {
   std::string stretch_name;
   int stretch_var;
   pyrocrack::load::Bins bins;
-  int row_count;                     // the ply's rows (1: one band when incline is 0), from init()
-  pyrocrack::load::Rows rows;        // where they are, at each analysis
+  int row_count;                 // the ply's rows (1: one band when incline is 0), from init()
+  pyrocrack::load::Rows rows;    // where they are, at each analysis
 
   bigint analysed_step;
 
@@ -133,7 +133,7 @@ class ComputeCrackCluster : public Compute {
     pyrocrack::load::ExactSums profile;
     double stretch = 0.0;    // the held x-strain of this analysis
     std::vector<std::int64_t> profile_total;
-    std::vector<double> load, strain;    // per bin: N / N0, strain / free shrinkage
+    std::vector<double> load, strain;                 // per bin: N / N0, strain / free shrinkage
     std::vector<double> row_strain, row_shrinkage;    // per row and bin, for the inclined cuts
     int first_row = 0, last_row = 0;                  // the rows with horizontal springs
     std::vector<pyrocrack::load::Opening> relief;

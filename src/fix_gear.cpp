@@ -26,11 +26,11 @@
 
 #include "atom.h"
 #include "bond.h"
+#include "bond_hybrid.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_store_atom.h"
-#include "bond_hybrid.h"
 #include "fix_viscous.h"
 #include "force.h"
 #include "group.h"
@@ -68,8 +68,8 @@ struct ViscousGamma : FixViscous {
 
 FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), order(4), reset_flag(0), stability_error(1), reported_limit(0.0),
-    law(gear::ForceLaw::position), deriv(nullptr), dt_state(0.0), stale(true), first_step(true), nonfinite(false),
-    reference(nullptr), reference_valid(false)
+    law(gear::ForceLaw::position), deriv(nullptr), dt_state(0.0), stale(true), first_step(true),
+    nonfinite(false), reference(nullptr), reference_valid(false)
 {
   if (narg < 3) utils::missing_cmd_args(FLERR, "fix gear", error);
 
@@ -308,8 +308,9 @@ void FixGear::check_timestep()
   const double zeta = damping_ratio(omega_max);
   const double limit = (double) gear::stability_limit(order, law, zeta) / omega_max;
   const double dt = update->dt;
-  const std::string damping = zeta > 0.0 ? fmt::format("damping ratio {:.4g} from fix viscous", zeta)
-                                         : std::string("undamped");
+  const std::string damping = zeta > 0.0
+      ? fmt::format("damping ratio {:.4g} from fix viscous", zeta)
+      : std::string("undamped");
   if (comm->me == 0 && limit != reported_limit)
     utils::logmesg(lmp,
                    "Fix gear {}: order {} c0 {} is stable for timestep < {:.6g} ({}; highest "

@@ -78,11 +78,11 @@ class FixGear : public Fix {
   // deriv[i][(k-2)*3 + d] = dt^k / k! d^k x_d / dt^k for k = 2 .. N: the scaled Nordsieck
   // components beyond velocity. A NaN in deriv[i][0] marks an atom whose derivatives are unknown.
   double **deriv;
-  double dt_state;                  // timestep the stored derivatives are scaled with
+  double dt_state;                      // timestep the stored derivatives are scaled with
   std::vector<double> scale_of_type;    // dt^2 / (2 m) per atom type, for the corrector
-  bool stale;                       // all derivatives must be re-initialised at the next step
-  bool first_step;                  // the next initial_integrate is the first of a run
-  bool nonfinite;                   // a corrected value on this rank was not finite
+  bool stale;                           // all derivatives must be re-initialised at the next step
+  bool first_step;                      // the next initial_integrate is the first of a run
+  bool nonfinite;                       // a corrected value on this rank was not finite
   class FixStoreAtom *reference;    // x (unwrapped) and v of each atom at the end of the last run
   bool reference_valid;             // a run has ended since this fix was made (or read back)
 

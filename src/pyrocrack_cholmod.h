@@ -29,24 +29,24 @@
 namespace pyrocrack {
 namespace quasistatic {
 
-class CholmodFactorisation : public Factorisation {
- public:
-  CholmodFactorisation();
-  ~CholmodFactorisation() override;
-  CholmodFactorisation(const CholmodFactorisation &) = delete;
-  CholmodFactorisation &operator=(const CholmodFactorisation &) = delete;
+  class CholmodFactorisation : public Factorisation {
+   public:
+    CholmodFactorisation();
+    ~CholmodFactorisation() override;
+    CholmodFactorisation(const CholmodFactorisation &) = delete;
+    CholmodFactorisation &operator=(const CholmodFactorisation &) = delete;
 
-  void analyse(int n, const std::vector<int> &colptr, const std::vector<int> &rowind) override;
-  bool factorise(const std::vector<double> &values) override;
-  void solve(const std::vector<double> &rhs, std::vector<double> &x) override;
-  bool modify(bool update, int count, const int *rows, const double *values) override;
-  double factor_entries() const override;
-  double memory_bytes() const override;
+    void analyse(int n, const std::vector<int> &colptr, const std::vector<int> &rowind) override;
+    bool factorise(const std::vector<double> &values) override;
+    void solve(const std::vector<double> &rhs, std::vector<double> &x) override;
+    bool modify(bool update, int count, const int *rows, const double *values) override;
+    double factor_entries() const override;
+    double memory_bytes() const override;
 
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl;
-};
+   private:
+    struct Impl;
+    std::unique_ptr<Impl> impl;
+  };
 
 }    // namespace quasistatic
 }    // namespace pyrocrack

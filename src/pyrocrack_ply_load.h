@@ -372,7 +372,7 @@ inline std::vector<double> cut_strain(const std::vector<double> &strain,
       continue;
     }
     aside = ((aside % nbins) + nbins) % nbins;
-    add_row(row, aside, 0, nbins - aside);        // read at b + aside
+    add_row(row, aside, 0, nbins - aside);                // read at b + aside
     add_row(row, aside - nbins, nbins - aside, nbins);    // read past the end: wrapped
   }
   for (int b = 0; b < nbins; ++b) e[b] = free[b] > 0.0 ? e[b] / free[b] : 0.0;
@@ -383,8 +383,8 @@ inline std::vector<double> cut_strain(const std::vector<double> &strain,
 // after its last, read row_shift bins aside): an inclined cut that leaves the ply beside an
 // opening reads the ply's end, which comes loose, not a crack in it (the vertical cuts' rule:
 // an empty stretch beside an opening). A periodic ply has no ends.
-inline bool inside_the_ply(const Opening &o, const std::vector<double> &shrinkage,
-                           const Bins &bins, int first, int last)
+inline bool inside_the_ply(const Opening &o, const std::vector<double> &shrinkage, const Bins &bins,
+                           int first, int last)
 {
   if (bins.periodic) return true;
   for (int row = first; row <= last; ++row) {
@@ -464,9 +464,9 @@ inline bool same_crack(const Opening &a, const Opening &b, const Bins &bins, int
 // strain, shrinkage: the rows' sums (cut_strain).
 inline std::vector<Opening> inclined_relief_cracks(const std::vector<double> &strain,
                                                    const std::vector<double> &shrinkage,
-                                                   const std::vector<double> &n,
-                                                   const Bins &bins, int first, int last,
-                                                   int shifts, const Relief &thresholds)
+                                                   const std::vector<double> &n, const Bins &bins,
+                                                   int first, int last, int shifts,
+                                                   const Relief &thresholds)
 {
   const std::vector<double> unloaded(bins.count, 0.0);
   std::vector<Opening> candidates;
@@ -492,8 +492,9 @@ inline std::vector<Opening> inclined_relief_cracks(const std::vector<double> &st
     });
     if (!known) cracks.push_back(c);
   }
-  std::sort(cracks.begin(), cracks.end(),
-            [](const Opening &a, const Opening &b) { return a.x < b.x; });
+  std::sort(cracks.begin(), cracks.end(), [](const Opening &a, const Opening &b) {
+    return a.x < b.x;
+  });
   return cracks;
 }
 

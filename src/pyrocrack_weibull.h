@@ -58,8 +58,8 @@ inline double weibull_quantile(double u, double f0, double m)
   return f0 * std::pow(-std::log1p(-u), 1.0 / m);
 }
 
-inline double spring_threshold(std::uint64_t seed, int type, std::int64_t tag_a,
-                               std::int64_t tag_b, double f0, double m)
+inline double spring_threshold(std::uint64_t seed, int type, std::int64_t tag_a, std::int64_t tag_b,
+                               double f0, double m)
 {
   return weibull_quantile(spring_uniform(seed, type, tag_a, tag_b), f0, m);
 }

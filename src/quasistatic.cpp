@@ -62,8 +62,8 @@ static const char cite_quasistatic[] =
 
 Quasistatic::Quasistatic(LAMMPS *lmp, int narg, char **arg) :
     Integrate(lmp, narg, arg), force_tolerance(qs::Tolerances().force),
-    load_tolerance(qs::Tolerances().load), springs(nullptr), stretch_now(0.0),
-    breaks_file(nullptr), breaks_written(0), seconds(0.0)
+    load_tolerance(qs::Tolerances().load), springs(nullptr), stretch_now(0.0), breaks_file(nullptr),
+    breaks_written(0), seconds(0.0)
 {
   free_group = "all";
   int iarg = 0;
@@ -76,13 +76,18 @@ Quasistatic::Quasistatic(LAMMPS *lmp, int narg, char **arg) :
     } else if (word == "bar") {
       bar_groups.push_back(value);
     } else if (word == "stretch") {
-      if (utils::strmatch(value, "^v_")) stretch_name = value.substr(2);
-      else error->all(FLERR, "run_style quasistatic stretch needs an equal-style variable v_name, not {}", value);
+      if (utils::strmatch(value, "^v_"))
+        stretch_name = value.substr(2);
+      else
+        error->all(FLERR,
+                   "run_style quasistatic stretch needs an equal-style variable v_name, not {}",
+                   value);
     } else if (word == "breaks") {
       breaks_path = value;
     } else if (word == "ftol") {
       force_tolerance = utils::numeric(FLERR, value, false, lmp);
-      if (force_tolerance <= 0.0) error->all(FLERR, "run_style quasistatic ftol must be > 0, not {}", value);
+      if (force_tolerance <= 0.0)
+        error->all(FLERR, "run_style quasistatic ftol must be > 0, not {}", value);
     } else if (word == "loadtol") {
       load_tolerance = utils::numeric(FLERR, value, false, lmp);
       if (load_tolerance <= 0.0 || load_tolerance >= 0.1)
@@ -106,20 +111,23 @@ void Quasistatic::init()
   Integrate::init();
   if (lmp->citeme) lmp->citeme->add(cite_quasistatic);
   if (comm->nprocs > 1)
-    error->all(FLERR, "run_style quasistatic solves the lattice as one sparse system on one MPI rank, "
-               "not {}: run samples side by side with -partition or pyrocrack ensemble", comm->nprocs);
+    error->all(FLERR,
+               "run_style quasistatic solves the lattice as one sparse system on one MPI rank, "
+               "not {}: run samples side by side with -partition or pyrocrack ensemble",
+               comm->nprocs);
   if (domain->dimension != 2) error->all(FLERR, "run_style quasistatic needs a 2d system");
   springs = dynamic_cast<BondSpringWeibull *>(force->bond);
   if (!springs)
     error->all(FLERR, "run_style quasistatic needs bond_style spring/weibull, not {}",
                force->bond_style ? force->bond_style : "none");
   if (force->pair && strcmp(force->pair_style, "zero") != 0)
-    error->all(FLERR, "run_style quasistatic solves the bonds alone: pair style {} must be none or zero",
+    error->all(FLERR,
+               "run_style quasistatic solves the bonds alone: pair style {} must be none or zero",
                force->pair_style);
   for (const auto &fix : modify->get_fix_list())
     if (fix->time_integrate)
-      error->all(FLERR, "run_style quasistatic places the atoms itself: unfix {} (fix {})",
-                 fix->id, fix->style);
+      error->all(FLERR, "run_style quasistatic places the atoms itself: unfix {} (fix {})", fix->id,
+                 fix->style);
   auto group_bit = [&](const std::string &name) {
     const int g = group->find(name);
     if (g < 0) error->all(FLERR, "run_style quasistatic: group {} does not exist", name);
@@ -281,8 +289,8 @@ void Quasistatic::cleanup()
 
 void Quasistatic::force_clear()
 {
-  const std::size_t nbytes = sizeof(double) * atom->nlocal +
-      (force->newton ? sizeof(double) * atom->nghost : 0);
+  const std::size_t nbytes =
+      sizeof(double) * atom->nlocal + (force->newton ? sizeof(double) * atom->nghost : 0);
   if (nbytes) memset(&atom->f[0][0], 0, 3 * nbytes);
 }
 
@@ -324,12 +332,13 @@ void Quasistatic::build_scene()
       }
     if (mask[i] & free_bit) {
       if (bars)
-        error->one(FLERR, "run_style quasistatic: atom {} is in group {} and in a bar", atom->tag[i],
-                   free_group);
+        error->one(FLERR, "run_style quasistatic: atom {} is in group {} and in a bar",
+                   atom->tag[i], free_group);
       scene.dof[2 * i] = ndof++;
       scene.dof[2 * i + 1] = ndof++;
     } else {
-      if (bars > 1) error->one(FLERR, "run_style quasistatic: atom {} is in two bars", atom->tag[i]);
+      if (bars > 1)
+        error->one(FLERR, "run_style quasistatic: atom {} is in two bars", atom->tag[i]);
       if (!stretch_name.empty()) {
         scene.stretched[i] = 1;
         scene.xref[i] = atom->x[i][0] / (1.0 + stretch_now);
@@ -367,8 +376,10 @@ void Quasistatic::build_scene()
         spring_type = springs->spring_type_of(type);
         intact = false;
         if (spring_type == 0)
-          error->one(FLERR, "run_style quasistatic: bond type {} is a contact that no spring type "
-                     "breaks into", type);
+          error->one(FLERR,
+                     "run_style quasistatic: bond type {} is a contact that no spring type "
+                     "breaks into",
+                     type);
       }
       scene.a.push_back(i);
       scene.b.push_back(j);
@@ -426,8 +437,10 @@ qs::Segment Quasistatic::segment_to_now(double t)
 void Quasistatic::solve_or_error(bool begin, const qs::Segment &segment)
 {
   try {
-    if (begin) solver->begin(segment);
-    else solver->advance(segment);
+    if (begin)
+      solver->begin(segment);
+    else
+      solver->advance(segment);
   } catch (std::exception &e) {
     error->one(FLERR, "run_style quasistatic: {}", e.what());
   }
@@ -445,7 +458,8 @@ void Quasistatic::write_back()
   double **x = atom->x, **v = atom->v;
   for (std::size_t n = 0; n < atom_tag.size(); ++n) {
     const int i = atom->map(atom_tag[n]);
-    if (i < 0 || i >= atom->nlocal) error->one(FLERR, "run_style quasistatic: atom {} lost", atom_tag[n]);
+    if (i < 0 || i >= atom->nlocal)
+      error->one(FLERR, "run_style quasistatic: atom {} lost", atom_tag[n]);
     x[i][0] = solver->position(2 * n);
     x[i][1] = solver->position(2 * n + 1);
     v[i][0] = v[i][1] = v[i][2] = 0.0;
@@ -523,7 +537,8 @@ void Quasistatic::open_breaks()
   }
   breaks_file = fopen(breaks_path.c_str(), "w");
   if (!breaks_file)
-    error->one(FLERR, "run_style quasistatic: cannot open {}: {}", breaks_path, utils::getsyserror());
+    error->one(FLERR, "run_style quasistatic: cannot open {}: {}", breaks_path,
+               utils::getsyserror());
   fputs("# order step eps stretch avalanche atom1 atom2 type xmid ymid threshold tension load "
         "energy\n",
         breaks_file);
@@ -543,10 +558,12 @@ void Quasistatic::write_breaks()
       const int k = event.bond;
       const tagint t1 = std::min(bond_tag[2 * k], bond_tag[2 * k + 1]);
       const tagint t2 = std::max(bond_tag[2 * k], bond_tag[2 * k + 1]);
-      utils::print(breaks_file, "{} {:.17g} {:.17g} {:.17g} {} {} {} {} {:.10g} {:.10g} {:.17g} {:.17g} {:.17g} {:.17g}\n",
+      utils::print(breaks_file,
+                   "{} {:.17g} {:.17g} {:.17g} {} {} {} {} {:.10g} {:.10g} {:.17g} {:.17g} {:.17g} "
+                   "{:.17g}\n",
                    event.order, event.t, event.eps, event.stretch, event.avalanche, t1, t2,
-                   scene.spring_type[k], event.xmid, event.ymid, scene.threshold[k], event.tension, event.load,
-                   event.energy);
+                   scene.spring_type[k], event.xmid, event.ymid, scene.threshold[k], event.tension,
+                   event.load, event.energy);
     }
     fflush(breaks_file);
   }

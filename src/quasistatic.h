@@ -18,7 +18,8 @@
 /* ----------------------------------------------------------------------
    PYROCRACK: run_style quasistatic, the quasi-static limit of a spring/weibull lattice: every
    step of a run is a point of the loading (fix adapt's eps, a stretch variable) at which the
-   lattice is in equilibrium, with every spring broken in order on the way (docs/run_quasistatic.rst)
+   lattice is in equilibrium, with every spring broken in order on the way
+   (docs/run_quasistatic.rst)
 ------------------------------------------------------------------------- */
 
 #ifdef INTEGRATE_CLASS
@@ -68,10 +69,10 @@ class Quasistatic : public Integrate {
   class BondSpringWeibull *springs;
   std::unique_ptr<pyrocrack::quasistatic::CholmodFactorisation> factor;
   std::unique_ptr<pyrocrack::quasistatic::Solver> solver;
-  std::vector<tagint> atom_tag;        // per scene atom
-  std::vector<tagint> bond_tag;        // per scene bond: its atoms' tags (2 per bond)
-  std::vector<int> bond_type_now;      // per scene bond: the type written to LAMMPS
-  std::vector<double> eps_now;         // per bond type: eps at the last solved step
+  std::vector<tagint> atom_tag;      // per scene atom
+  std::vector<tagint> bond_tag;      // per scene bond: its atoms' tags (2 per bond)
+  std::vector<int> bond_type_now;    // per scene bond: the type written to LAMMPS
+  std::vector<double> eps_now;       // per bond type: eps at the last solved step
   double stretch_now;
   FILE *breaks_file;
   std::size_t breaks_written;

@@ -99,3 +99,18 @@ elseif(NOT PYROCRACK_VALGRIND)
 endif()
 
 pyrocrack_label_compiled_tests()
+
+# The C++ sources in LAMMPS's format (.clang-format at the top is LAMMPS's src/.clang-format):
+# clang-format would change nothing, and no line is over 100 columns
+find_program(PYROCRACK_CLANG_FORMAT clang-format)
+file(GLOB pyrocrack_cxx_sources ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.h
+     ${PROJECT_SOURCE_DIR}/unittest/*.cpp ${PROJECT_SOURCE_DIR}/unittest/*.h)
+if(PYROCRACK_CLANG_FORMAT)
+  add_test(NAME style.clang_format
+    COMMAND ${PYROCRACK_CLANG_FORMAT} --style=file --dry-run -Werror ${pyrocrack_cxx_sources}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+else()
+  add_test(NAME style.clang_format
+    COMMAND ${CMAKE_COMMAND} -E echo "style.clang_format: clang-format not found; install the Debian package clang-format (cmake/install-deps.sh does)")
+  set_tests_properties(style.clang_format PROPERTIES WILL_FAIL TRUE)
+endif()

@@ -81,17 +81,17 @@ class LammpsTest : public LAMMPSTest {
 };
 
 // A command must fail with a LAMMPS ERROR whose message matches the regex.
-#define EXPECT_LAMMPS_ERROR(statement, pattern)                                             \
-  do {                                                                                      \
-    bool pyrocrack_threw = false;                                                           \
-    try {                                                                                   \
-      statement;                                                                            \
-    } catch (LAMMPS_NS::LAMMPSException & e) {                                              \
-      pyrocrack_threw = true;                                                               \
-      EXPECT_TRUE(std::regex_search(std::string(e.what()), std::regex(pattern)))            \
-          << "error message was: " << e.what();                                             \
-    }                                                                                       \
-    EXPECT_TRUE(pyrocrack_threw) << "expected a LAMMPS ERROR matching: " << pattern;       \
+#define EXPECT_LAMMPS_ERROR(statement, pattern)                                      \
+  do {                                                                               \
+    bool pyrocrack_threw = false;                                                    \
+    try {                                                                            \
+      statement;                                                                     \
+    } catch (LAMMPS_NS::LAMMPSException & e) {                                       \
+      pyrocrack_threw = true;                                                        \
+      EXPECT_TRUE(std::regex_search(std::string(e.what()), std::regex(pattern)))     \
+          << "error message was: " << e.what();                                      \
+    }                                                                                \
+    EXPECT_TRUE(pyrocrack_threw) << "expected a LAMMPS ERROR matching: " << pattern; \
   } while (0)
 
 #endif

@@ -21,8 +21,7 @@ class ComputeCrackClusterTest : public LammpsTest {
   // type 3 (unused by the lattice) into 4
   void lattice(bool periodic_x, double eps = 0.0, double f0 = 1e9)
   {
-    triangular_lattice(periodic_x ? "p f p" : "f f p", "-0.01 11.99 -0.01 3.9 -0.5 0.5",
-                       4, 5,
+    triangular_lattice(periodic_x ? "p f p" : "f f p", "-0.01 11.99 -0.01 3.9 -0.5 0.5", 4, 5,
                        fmt::format("bond_coeff 1 spring 100 {} 4 1.0 {} broken 2 eps {}\n"
                                    "bond_coeff 3 spring 100 1e9 4 1.0 {} broken 4\n"
                                    "bond_coeff 2 contact 100 0.5\nbond_coeff 4 contact 100 0.5",
@@ -224,7 +223,7 @@ TEST_F(ComputeCrackClusterTest, OutputKindsAndUserLengths)
   EXPECT_EQ(cc->size_array_cols, 6);
   EXPECT_EQ(cc->extarray, 0);
   EXPECT_NEAR(evaluate("c_cc[3][1]"), -0.01 + 2.5, 1e-12);    // the third bin's centre
-  EXPECT_DOUBLE_EQ(evaluate("c_cc[3][2]"), 1.0);    // zero strain: undamaged and held
+  EXPECT_DOUBLE_EQ(evaluate("c_cc[3][2]"), 1.0);              // zero strain: undamaged and held
   EXPECT_DOUBLE_EQ(evaluate("c_cc[3][4]"), 0.0);
   EXPECT_DOUBLE_EQ(out(25), 1.0);
   EXPECT_EQ(cc->peratom_flag, 1);

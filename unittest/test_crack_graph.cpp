@@ -74,7 +74,8 @@ int count_cracks(const std::vector<int> &label)
   return (int) roots.size();
 }
 
-// PieceFinder::crack_pieces on one rank that owns the whole lattice: the rules as the compute runs them.
+// PieceFinder::crack_pieces on one rank that owns the whole lattice: the rules as the compute
+// runs them.
 // span_reach: springs with an atom in the bottom or top row are left out, reaching them spans.
 struct Found {
   int cracks = 0, segmentation = 0;

@@ -111,9 +111,9 @@ TEST(Delamination, AnInclinedCrackIsMetWhereItReachesTheInterface)
   const std::vector<Opening> inclined{crack_at(25, 10)};
   EXPECT_EQ(delaminations(runs, inclined, 20, 0, 20, 4.0, bins).size(), 0u);
   top.debond(31, 32);
-  EXPECT_EQ(delaminations(debonds(top.intact, top.broken, bins), inclined, 20, 0, 20, 4.0, bins)
-                .size(),
-            1u);
+  EXPECT_EQ(
+      delaminations(debonds(top.intact, top.broken, bins), inclined, 20, 0, 20, 4.0, bins).size(),
+      1u);
   // the bottom row meets it at 20.5: far from the run
   EXPECT_TRUE(delaminations(runs, inclined, 0, 0, 20, 4.0, bins).empty());
 }

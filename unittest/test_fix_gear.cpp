@@ -181,8 +181,8 @@ TEST_F(FixGearTest, ConvergenceOrderOnTheOscillator)
   for (int order = gear::min_order; order <= gear::max_order; order++)
     for (auto law : {gear::ForceLaw::position, gear::ForceLaw::velocity})
       for (double zeta : {0.0, 0.1}) {
-        const double measured =
-            std::log2(settled_error(order, law, zeta, 0.02) / settled_error(order, law, zeta, 0.01));
+        const double measured = std::log2(settled_error(order, law, zeta, 0.02) /
+                                          settled_error(order, law, zeta, 0.01));
         const double tolerance = order == 5 && zeta == 0.0 ? 0.5 : 0.25;
         EXPECT_NEAR(measured, gear::accuracy_order(order), tolerance)
             << "order " << order << " c0 " << law_name(law) << " zeta " << zeta;
@@ -199,7 +199,8 @@ TEST_F(FixGearTest, StabilityLimitOnTheOscillator)
       if (zeta == 0.0 && order == 5) continue;
       const auto law = gear::ForceLaw::position;
       const double limit = (double) gear::stability_limit(order, law, zeta);
-      const double growth = std::log((double) gear::spectral_radius(order, law, zeta, 1.03 * limit));
+      const double growth =
+          std::log((double) gear::spectral_radius(order, law, zeta, 1.03 * limit));
       const long steps = std::lround(15.0 / growth);
       for (double factor : {0.97, 1.03}) {
         oscillator(fmt::format("order {}", order), zeta, factor * limit);
@@ -513,9 +514,10 @@ TEST_F(FixGearTest, TimestepNearTheLatticeLimitIsAWarning)
   };
   const std::string warned = log_of_setup(0.95);
   EXPECT_TRUE(std::regex_search(
-      warned, std::regex(fmt::format("WARNING: Fix gear int: timestep .* is 95 % of the "
-                                     "stability limit {:.6g} of the order 4 scheme \\(undamped",
-                                     limit))))
+      warned,
+      std::regex(fmt::format("WARNING: Fix gear int: timestep .* is 95 % of the "
+                             "stability limit {:.6g} of the order 4 scheme \\(undamped",
+                             limit))))
       << warned;
   const std::string quiet = log_of_setup(0.85);
   EXPECT_TRUE(std::regex_search(quiet, std::regex("Fix gear int: order 4 c0 position is stable")))

@@ -1,6 +1,7 @@
 // The ply's load and strain profile and the segmentation count by relief (pyrocrack_ply_load.h),
 // without LAMMPS: bins and their overlaps, order-free exact sums, and the relief rule on
-// profiles whose count is plain. The compute on relaxed lattices: mpi/test_segmentation_patterns.py.
+// profiles whose count is plain. The compute on relaxed lattices:
+// mpi/test_segmentation_patterns.py.
 #include "pyrocrack_ply_load.h"
 #include "pyrocrack_weibull.h"
 
@@ -43,14 +44,20 @@ TEST(PlyLoadBins, CountWidthAndOverlaps)
   EXPECT_DOUBLE_EQ(bins.centre(0), 0.625);
   // the fractions of the bins an interval covers add up to its length over the width
   std::vector<double> covered(bins.count, 0.0);
-  bins.for_each_overlap(0.3, 4.1, [&](int b, double f) { covered[b] += f; });
+  bins.for_each_overlap(0.3, 4.1, [&](int b, double f) {
+    covered[b] += f;
+  });
   EXPECT_NEAR(std::accumulate(covered.begin(), covered.end(), 0.0) * bins.width, 3.8, 1e-12);
   EXPECT_NEAR(covered[0], (1.25 - 0.3) / 1.25, 1e-12);
   EXPECT_DOUBLE_EQ(covered[4], 0.0);
   // outside the line: nothing; a point: nothing
   int calls = 0;
-  bins.for_each_overlap(-3.0, -1.0, [&](int, double) { ++calls; });
-  bins.for_each_overlap(2.0, 2.0, [&](int, double) { ++calls; });
+  bins.for_each_overlap(-3.0, -1.0, [&](int, double) {
+    ++calls;
+  });
+  bins.for_each_overlap(2.0, 2.0, [&](int, double) {
+    ++calls;
+  });
   EXPECT_EQ(calls, 0);
 }
 
@@ -58,15 +65,21 @@ TEST(PlyLoadBins, PeriodicIntervalsWrapAround)
 {
   const Bins bins = Bins::over(-0.5, 9.5, 1.0, true);    // bin 9 is [8.5, 9.5)
   std::vector<double> covered(bins.count, 0.0);
-  bins.for_each_overlap(8.5, 9.5, [&](int b, double f) { covered[b] += f; });
+  bins.for_each_overlap(8.5, 9.5, [&](int b, double f) {
+    covered[b] += f;
+  });
   EXPECT_DOUBLE_EQ(covered[9], 1.0);
   EXPECT_DOUBLE_EQ(covered[0], 0.0);
   std::fill(covered.begin(), covered.end(), 0.0);
-  bins.for_each_overlap(9.2, 10.2, [&](int b, double f) { covered[b] += f; });    // past the end
+  bins.for_each_overlap(9.2, 10.2, [&](int b, double f) {
+    covered[b] += f;
+  });    // past the end
   EXPECT_NEAR(covered[9], 0.3, 1e-12);
   EXPECT_NEAR(covered[0], 0.7, 1e-12);
   std::fill(covered.begin(), covered.end(), 0.0);
-  bins.for_each_overlap(-10.8, -9.8, [&](int b, double f) { covered[b] += f; });    // an image
+  bins.for_each_overlap(-10.8, -9.8, [&](int b, double f) {
+    covered[b] += f;
+  });    // an image
   EXPECT_NEAR(covered[9] + covered[0], 1.0, 1e-12);
   EXPECT_NEAR(covered[9], 0.3, 1e-12);
 }
@@ -94,8 +107,12 @@ TEST(PlyLoadExactSums, OrderDoesNotChangeTheBits)
     exact.push_back(sums.raw()[0]);
     EXPECT_NEAR(sums.value(0), sum, 1e-9 * 1e6);
   }
-  EXPECT_TRUE(std::all_of(exact.begin(), exact.end(), [&](std::int64_t e) { return e == exact[0]; }));
-  EXPECT_FALSE(std::all_of(plain.begin(), plain.end(), [&](double p) { return p == plain[0]; }));
+  EXPECT_TRUE(std::all_of(exact.begin(), exact.end(), [&](std::int64_t e) {
+    return e == exact[0];
+  }));
+  EXPECT_FALSE(std::all_of(plain.begin(), plain.end(), [&](double p) {
+    return p == plain[0];
+  }));
   ExactSums tiny;
   tiny.reset(1, 1e-30);
   EXPECT_FALSE(tiny.add(0, 1.0));    // beyond the integers: refused, not wrapped
@@ -269,8 +286,8 @@ TEST(PlyLoadInclined, ACrackTheVerticalCutsMissIsCountedAlongItsCut)
   const DiagonalCrack crack(7.5);
   const Bins bins = Bins::over(0.0, 30.0, 1.0, false);
   const std::vector<double> n(30, 0.0);
-  EXPECT_TRUE(inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 0, Relief())
-                  .empty());
+  EXPECT_TRUE(
+      inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 0, Relief()).empty());
   const auto cracks =
       inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 12, Relief());
   // counted once, along the least inclined cut that sees it (the families are taken by growing
@@ -309,15 +326,15 @@ TEST(PlyLoadInclined, AnInclinedCutThatLeavesThePlyReadsItsEnd)
   for (int j = 0; j < DiagonalCrack::rows; ++j) crack.strain[j * DiagonalCrack::nbins + j] = 7.5;
   const Bins bins = Bins::over(0.0, 30.0, 1.0, false);
   const std::vector<double> n(30, 0.0);
-  EXPECT_TRUE(inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 12, Relief())
-                  .empty());
+  EXPECT_TRUE(
+      inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 12, Relief()).empty());
   // one bin further in, ply lies beside it in every row: a crack
   std::fill(crack.strain.begin(), crack.strain.end(), -1.0);
   for (int j = 0; j < DiagonalCrack::rows; ++j)
     crack.strain[j * DiagonalCrack::nbins + 1 + j] = 7.5;
-  EXPECT_EQ(inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 12, Relief())
-                .size(),
-            1u);
+  EXPECT_EQ(
+      inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 12, Relief()).size(),
+      1u);
 }
 
 TEST(PlyLoadInclined, AnOpeningInOneHalfOfTheRowsIsNotCounted)
@@ -350,9 +367,9 @@ TEST(PlyLoadInclined, AnOpeningInOneHalfOfTheRowsIsNotCounted)
   EXPECT_EQ(inclined_relief_cracks(half, shrinkage, n, bins, 0, 8, 0, loose).size(), 1u);
   EXPECT_TRUE(inclined_relief_cracks(half, shrinkage, n, bins, 0, 8, 0, Relief()).empty());
   EXPECT_TRUE(inclined_relief_cracks(half, shrinkage, n, bins, 0, 8, 12, Relief()).empty());
-  EXPECT_EQ(inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 12, Relief())
-                .size(),
-            1u);
+  EXPECT_EQ(
+      inclined_relief_cracks(crack.strain, crack.shrinkage, n, bins, 0, 8, 12, Relief()).size(),
+      1u);
 }
 
 TEST(PlyLoadRows, RowsFollowTheHeightOfAShrunkPly)
@@ -372,8 +389,9 @@ TEST(PlyLoadRows, RowsFollowTheHeightOfAShrunkPly)
     EXPECT_EQ(rows.of(y), j);
     ++seen_undeformed[undeformed.of(y)];
   }
-  EXPECT_TRUE(std::any_of(seen_undeformed.begin(), seen_undeformed.end(),
-                          [](int n) { return n > 1; }));
+  EXPECT_TRUE(std::any_of(seen_undeformed.begin(), seen_undeformed.end(), [](int n) {
+    return n > 1;
+  }));
   // a ply of one row, or none: one band
   EXPECT_EQ(Rows::between(1.0, 1.0, 1).count, 1);
   EXPECT_EQ(Rows::between(1.0, 1.0, 1).of(5.0), 0);
@@ -383,8 +401,8 @@ TEST(PlyLoadBins, TheBinOfAPoint)
 {
   const Bins open = Bins::over(0.0, 10.0, 1.0, false), ring = Bins::over(0.0, 10.0, 1.0, true);
   EXPECT_EQ(open.of(3.5), 3);
-  EXPECT_EQ(open.of(-0.5), 0);     // beyond the ends: the end bins
+  EXPECT_EQ(open.of(-0.5), 0);    // beyond the ends: the end bins
   EXPECT_EQ(open.of(10.5), 9);
-  EXPECT_EQ(ring.of(-0.5), 9);     // wrapped
+  EXPECT_EQ(ring.of(-0.5), 9);    // wrapped
   EXPECT_EQ(ring.of(10.5), 0);
 }

@@ -218,8 +218,8 @@ TEST(QuasiStatic, BundleBreaksInTheOrderAndAtTheStrainsOfEqualLoadSharing)
       eps = needed;
       ++count;
     }
-    order.push_back((int) (std::find(thresholds.begin(), thresholds.end(), sorted[j]) -
-                           thresholds.begin()));
+    order.push_back(
+        (int) (std::find(thresholds.begin(), thresholds.end(), sorted[j]) - thresholds.begin()));
     strain.push_back(eps);
     avalanche.push_back(count);
   }

@@ -32,7 +32,9 @@ std::vector<std::pair<long, long>> lattice_bonds()
 {
   const long nx = 100, ny = 100;
   std::vector<std::pair<long, long>> bonds;
-  auto id = [&](long i, long j) { return 1 + ((j + ny) % ny) * nx + (i + nx) % nx; };
+  auto id = [&](long i, long j) {
+    return 1 + ((j + ny) % ny) * nx + (i + nx) % nx;
+  };
   for (long j = 0; j < ny; j++)
     for (long i = 0; i < nx; i++) {
       bonds.emplace_back(id(i, j), id(i + 1, j));
