@@ -7,11 +7,17 @@ import sys
 import numpy as np
 
 from . import InputError
-from .analysis import curves, cuts, quasistatic
+from .analysis import curves, cuts, quasistatic, snapshots
 from .io import lattice, logfile
-from .plot import curve_figures, mmd_figures, residual_figures, snapshot
+from .plot import curve_figures, files, mmd_figures, residual_figures, snapshot
 from .runs import ensemble, residual, sample
 from .theory import mmd
+
+
+def figure_file(path, option):
+    """A figure file the command will write: checked before the work (plot.files)."""
+    if path:
+        files.check_image(path, option)
 
 
 def cmd_thermo(args):
@@ -38,10 +44,7 @@ def cmd_thermo(args):
 
 
 def cmd_ensemble(args):
-    wrong = [v for v in args.var if "=" not in v]
-    if wrong:
-        raise InputError(f"--var takes NAME=VALUE, not {' '.join(wrong)}")
-    variables = dict(v.split("=", 1) for v in args.var)
+    variables = ensemble.parse_variables(args.var)
     outcome = ensemble.run_ensemble(args.lmp, args.deck, ensemble.parse_seeds(args.seeds),
                                     args.out, variables, args.np, adopt=args.adopt,
                                     retry=args.retry)
@@ -61,6 +64,7 @@ def load(folder, args):
 
 
 def cmd_average(args):
+    figure_file(args.png, "--png")
     tables = load(args.out, args)
     name = pathlib.Path(args.out).resolve().name
     result = curves.average_ensemble(tables, name, args.x, args.y)
@@ -84,6 +88,7 @@ def cmd_average(args):
 def cmd_curves(args):
     if not (args.png or args.csv):
         raise InputError("nothing to write: give --png and/or --csv")
+    figure_file(args.png, "--png")
     labels = args.label or [pathlib.Path(f).name for f in args.ensembles]
     if len(labels) != len(args.ensembles):
         raise InputError(f"{len(labels)} --label for {len(args.ensembles)} ensemble folders")
@@ -105,6 +110,7 @@ def cmd_curves(args):
 
 
 def cmd_snapshot(args):
+    figure_file(args.png, "the PNG")
     if args.strips is not None and args.strips < 1:
         raise InputError(f"--strips must be 1 or more, not {args.strips}")
     if args.cracks:
@@ -112,17 +118,18 @@ def cmd_snapshot(args):
             raise InputError("--cracks needs --bonds (the dump of every bond with its type)")
         if args.color:
             raise InputError("--color colours fibres; it does not go with --cracks")
-        types = lattice.bond_types(args.matrix, args.interface)
-        step, counts, figure = snapshot.render_cracks(args.dump, args.cracks, args.bonds,
-                                                      args.step, args.strips, args.profile,
-                                                      args.log, types, args.through)
+        data = snapshots.read_cracks(args.dump, args.cracks, args.bonds, args.step, args.profile,
+                                     args.log, lattice.bond_types(args.matrix, args.interface),
+                                     args.through)
+        _, figure = snapshot.render_cracks(data, args.strips)
     else:
         if args.bonds or args.profile or args.matrix or args.interface or args.through:
             raise InputError("--bonds, --profile, --through, --matrix and --interface go with "
                              "--cracks")
-        step, figure = snapshot.render(args.dump, args.color, args.step, args.log, args.strips)
-    figure.savefig(args.png, dpi=200)
-    print(f"wrote {args.png} (step {step})")
+        data = snapshots.read_atoms(args.dump, args.color, args.step, args.log)
+        figure = snapshot.render(data, args.strips)
+    figure.savefig(args.png, dpi=snapshot.DPI)
+    print(f"wrote {args.png} (step {data.step})")
     return 0
 
 
@@ -150,6 +157,10 @@ def cmd_cuts(args):
 def cmd_quasistatic(args):
     if args.rows is not None and args.rows < 1:
         raise InputError(f"--rows must be 1 or more, not {args.rows}")
+    if args.steps is not None and args.steps < 1:
+        raise InputError(f"--steps must be 1 or more, not {args.steps}")
+    if args.eps_max is not None and not args.eps_max > 0:
+        raise InputError(f"--eps-max must be above 0, not {args.eps_max:g}")
     quasistatic.run_command(args.folder, args.out, args.atoms, args.springs, args.bonds, args.data,
                             args.log, args.eps_max, args.steps, args.rows, args.dumps, args.cracks,
                             atom_types=lattice.atom_types(args.atom_types),
@@ -158,8 +169,8 @@ def cmd_quasistatic(args):
 
 
 def cmd_residual(args):
-    if args.np < 1:
-        raise InputError(f"--np must be 1 or more, not {args.np}")
+    residual.check_options(args.np, args.k, args.probe, args.ftol, args.maxiter)
+    figure_file(args.png, "--png")
     deck = residual.check_deck(args.deck or residual.DECK)
     folder, restarts = residual.find_restarts(args.inputs)
     run = residual.read_run(folder, args.log, args.k)
@@ -201,10 +212,14 @@ def cmd_residual(args):
 
 
 def cmd_mmd(args):
+    figure_file(args.png, "--png")
+    figure_file(args.saturation_png, "--saturation-png")
+    if not mmd.MIN_STEPS <= args.steps <= mmd.MAX_STEPS:
+        raise InputError(f"--steps must be {mmd.MIN_STEPS} to {mmd.MAX_STEPS}, not {args.steps} "
+                         f"(the default {mmd.DEFAULT_STEPS} resolves the curves; each step "
+                         "takes about 0.1 ms a laminate)")
     params = mmd.load_parameters(args.params)
     eps_c = mmd.critical_strain(params, args.eps_c)
-    if args.steps < 10:
-        raise InputError(f"--steps must be 10 or more, not {args.steps}")
     if args.g_mc is not None and not args.g_mc > 0:
         raise InputError(f"--g-mc must be positive, not {args.g_mc}")
     x = args.x or ("temperature" if args.curve else "strain")
@@ -459,7 +474,8 @@ def build_parser():
                        help="without --curve: temperature (K) of the properties (default 773)")
     model.add_argument("--eps-max", type=float, default=6.2, help="without --curve: largest "
                        "misfit in eps/eps_c (default 6.2, the flagship simulation's range)")
-    model.add_argument("--steps", type=int, default=2000, help="load steps (default 2000)")
+    model.add_argument("--steps", type=int, default=mmd.DEFAULT_STEPS, help=f"load steps, "
+                       f"{mmd.MIN_STEPS} to {mmd.MAX_STEPS} (default {mmd.DEFAULT_STEPS})")
     model.add_argument("--params", help="laminate parameter file (default: the paper's, "
                        "pyrocrack/data/pyrolysis_laminate.json)")
     model.add_argument("--eps-c", type=float, help="eps_c in percent (default the file's: "

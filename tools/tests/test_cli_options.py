@@ -40,7 +40,7 @@ def test_only_the_command_line_chooses_the_backend(tmp_path, monkeypatch):
     import matplotlib
     import numpy as np
 
-    from pyrocrack.analysis import curves
+    from pyrocrack.analysis import curves, snapshots
     from pyrocrack.plot import curve_figures, mmd_figures, snapshot
     from pyrocrack.theory import mmd
     chosen = []
@@ -57,7 +57,7 @@ def test_only_the_command_line_chooses_the_backend(tmp_path, monkeypatch):
     atoms = tmp_path / "dump.atoms"
     atoms.write_text("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff pp\n"
                      "0 1\n0 1\n-0.5 0.5\nITEM: ATOMS id x y\n1 0 0\n2 1 0\n")
-    snapshot.render(atoms)
+    snapshot.render(snapshots.read_atoms(atoms))
     assert chosen == []
     assert cli.main(["snapshot", str(atoms), str(tmp_path / "a.png")]) == 0
     assert chosen == [("Agg",)]

@@ -363,12 +363,13 @@ def test_samples_made_with_other_settings_are_refused(tmp_path, capsys):
     assert cli.main(["curves", str(folder), "--y", "broken/bonds", "--csv",
                      str(tmp_path / "a.csv")]) == 1
     assert "seed-3 (-var m 4 (the deck's) -> 2)" in capsys.readouterr().err
-    # m = 4.0 given is the deck's m = 4; a sample without a record is named, not compared
+    # m = 4.0 given is the deck's m = 4; a sample without a record is named, compared as far
+    # as its log says (these logs say nothing: tools/tests/test_bad_inputs.py has logs that do)
     for seed in (3, 4):
         (folder / f"seed-{seed}" / "sample.json").unlink()
     assert cli.main(command) == 0
     assert capsys.readouterr().err == (f"pyrocrack average: {folder}: seed-3, seed-4: no "
-                                       "sample.json, settings not compared\n")
+                                       "sample.json, settings compared as far as the logs say\n")
 
 
 def test_an_undefined_quantity_is_averaged_where_samples_define_it(tmp_path):

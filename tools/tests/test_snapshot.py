@@ -8,11 +8,26 @@ import numpy as np
 import pytest
 
 from pyrocrack import InputError, cli
-from pyrocrack.analysis import curves
+from pyrocrack.analysis import curves, snapshots
+from pyrocrack.io.lattice import FLAGSHIP
 from pyrocrack.plot import snapshot
 
 ROW = math.sqrt(3.0) / 2.0
 NX, NY = 8, 4
+
+
+def render_cracks(atoms, cracks, bonds, step=None, strips=None, profile=None, log=None,
+                  types=FLAGSHIP, through=False):
+    """What the command does: the files read (analysis.snapshots), the data drawn (plot);
+    the step, the counts and the figure."""
+    data = snapshots.read_cracks(atoms, cracks, bonds, step, profile, log, types, through)
+    counts, figure = snapshot.render_cracks(data, strips)
+    return data.step, counts, figure
+
+
+def render(atom_dump, color="", step=None, log=None, strips=None):
+    data = snapshots.read_atoms(atom_dump, color, step, log)
+    return data.step, snapshot.render(data, strips)
 
 
 def scene(nx=NX, ny=NY):
@@ -108,7 +123,7 @@ def drawn_segments(figure):
 
 def test_kinds_of_broken_springs_and_their_counts(dumps, tmp_path):
     paths, seg_springs = dumps
-    step, counts, figure = snapshot.render_cracks(paths["atoms"], paths["cracks"], paths["bonds"])
+    step, counts, figure = render_cracks(paths["atoms"], paths["cracks"], paths["bonds"])
     assert step == 100
     assert counts == {"segmentation": (seg_springs, 1), "other": (1, 1),
                       "delamination": (3, 0), "ends": (1, 0)}
@@ -122,7 +137,7 @@ def test_kinds_of_broken_springs_and_their_counts(dumps, tmp_path):
     middles = np.array([np.mean(s, axis=0) for s in segments["segmentation"]])
     assert np.all(np.abs(middles[:, 0] - 2.75) < 0.3)
     # at step 0 nothing is broken
-    _, counts, figure = snapshot.render_cracks(paths["atoms"], paths["cracks"], paths["bonds"], 0)
+    _, counts, figure = render_cracks(paths["atoms"], paths["cracks"], paths["bonds"], 0)
     assert set(counts.values()) == {(0, 0)}
     assert not any(drawn_segments(figure).values())
 
@@ -132,17 +147,17 @@ def test_crack_snapshot_title_gives_the_strain(dumps, tmp_path, capsys):
     the logs in the dump's folder (a sample folder, a run by hand) give it by default."""
     paths, _ = dumps
     command = [paths["atoms"], paths["cracks"], paths["bonds"]]
-    assert snapshot.render_cracks(*command)[2]._suptitle.get_text().startswith(
+    assert render_cracks(*command)[2]._suptitle.get_text().startswith(
         "Broken springs at step 100 ")
     (tmp_path / "log.lammps").write_text("LAMMPS (4 Jul 2026)\nStep eps/eps_c\n0 0\n50 1.5\n"
                                          "150 2.5\nLoop time of 1\n")
     title = r"$\varepsilon^m/\varepsilon_c$ = 2.00 (step 100)"
-    assert title in snapshot.render_cracks(*command)[2]._suptitle.get_text()
+    assert title in render_cracks(*command)[2]._suptitle.get_text()
     other = tmp_path / "other.log"
     other.write_text("Step eps/eps_c\n0 0\n100 3\n")
-    figure = snapshot.render_cracks(*command, log=other)[2]
+    figure = render_cracks(*command, log=other)[2]
     assert "= 3.00 (step 100)" in figure._suptitle.get_text()
-    _, figure = snapshot.render(paths["atoms"])
+    _, figure = render(paths["atoms"])
     assert title in figure._suptitle.get_text()
 
 
@@ -163,7 +178,7 @@ def test_plain_snapshot_is_readable_and_has_a_colour_key(tmp_path):
     """issue 20, item 17: the plain snapshot was a 5010 x 525 canvas of tiny dots without a
     colour key. Now strips as the crack snapshot, dots of 0.6 spacings, a key."""
     count = long_ply(tmp_path / "dump.atoms")
-    step, figure = snapshot.render(tmp_path / "dump.atoms")
+    step, figure = render(tmp_path / "dump.atoms")
     strips = figure.axes
     assert len(strips) == snapshot.strip_count(201, 7 * ROW) > 1
     assert figure.get_figwidth() * 200 < 2500    # pixels at the command's dpi
@@ -179,7 +194,7 @@ def test_plain_snapshot_is_readable_and_has_a_colour_key(tmp_path):
     key = [t.get_text() for t in figure.legends[0].get_texts()]
     assert key == [f"atom type 1: {5 * 200} atoms", "atom type 2: 200 atoms",
                    "atom type 3: 200 atoms"]
-    _, figure = snapshot.render(tmp_path / "dump.atoms", color="crack")
+    _, figure = render(tmp_path / "dump.atoms", color="crack")
     key = [t.get_text() for t in figure.legends[0].get_texts()]
     assert key == [f"crack = 0: {count - 5 * 5} atoms", "crack = 7: 15 atoms",
                    "crack = 9: 10 atoms"]
@@ -223,7 +238,7 @@ def test_missing_column_is_named(dumps, tmp_path):
     paths, _ = dumps
     write_dump(paths["bonds"], (0, 100), ["batom1", "batom2"], lambda s: [], "ENTRIES")
     with pytest.raises(InputError, match="no column btype"):
-        snapshot.render_cracks(paths["atoms"], paths["cracks"], paths["bonds"])
+        render_cracks(paths["atoms"], paths["cracks"], paths["bonds"])
 
 
 def test_coloured_fibres_stay_the_default(dumps, tmp_path, capsys):
@@ -238,7 +253,7 @@ def test_flagship_deck_counts_agree_with_its_thermo(lmp, tmp_path):
     subprocess.run([lmp, "-in", str(deck), "-var", "nx", "40", "-var", "ny", "8", "-var",
                     "steps", "2000", "-var", "out", "200", "-var", "m", "10", "-log",
                     "log.lammps", "-screen", "none"], cwd=tmp_path, check=True)
-    step, counts, figure = snapshot.render_cracks(tmp_path / "dump.pyrolysis.atoms",
+    step, counts, figure = render_cracks(tmp_path / "dump.pyrolysis.atoms",
                                                   tmp_path / "dump.pyrolysis.cracks",
                                                   tmp_path / "dump.pyrolysis.bonds",
                                                   profile=tmp_path / "profile.pyrolysis",
@@ -246,7 +261,7 @@ def test_flagship_deck_counts_agree_with_its_thermo(lmp, tmp_path):
     thermo = curves.thermo_table([tmp_path / "log.lammps"])
     at = list(thermo["Step"]).index(step)
     assert counts["relief"][1] == thermo["Nseg"][at]    # the bands marked are the count
-    _, through, figure = snapshot.render_cracks(tmp_path / "dump.pyrolysis.atoms",
+    _, through, figure = render_cracks(tmp_path / "dump.pyrolysis.atoms",
                                                 tmp_path / "dump.pyrolysis.cracks",
                                                 tmp_path / "dump.pyrolysis.bonds", step=step,
                                                 through=True)
@@ -268,14 +283,14 @@ def test_crack_snapshot_of_other_bond_types(dumps, tmp_path, capsys):
     --interface give another deck's (here 5-8), as compute crack/cluster's keywords do."""
     paths, seg_springs = dumps
     from pyrocrack.io.lattice import bond_types
-    _, want, _ = snapshot.render_cracks(paths["atoms"], paths["cracks"], paths["bonds"])
+    _, want, _ = render_cracks(paths["atoms"], paths["cracks"], paths["bonds"])
     text = paths["bonds"].read_text().split("ITEM: ENTRIES batom1 batom2 btype\n")
     renumbered = [text[0]] + ["\n".join(" ".join(line.split()[:2] + [str(int(line.split()[2]) + 4)])
                                         if len(line.split()) == 3 else line
                                         for line in part.split("\n")) for part in text[1:]]
     other = tmp_path / "dump.other"
     other.write_text("ITEM: ENTRIES batom1 batom2 btype\n".join(renumbered))
-    _, got, _ = snapshot.render_cracks(paths["atoms"], paths["cracks"], other,
+    _, got, _ = render_cracks(paths["atoms"], paths["cracks"], other,
                                        types=bond_types(["5:6"], ["7:8"]))
     assert got == want and want["segmentation"] == (seg_springs, 1)
     command = ["snapshot", str(paths["atoms"]), str(tmp_path / "o.png"), "--cracks",

@@ -44,8 +44,8 @@ class Samples(list):
                          + ", ".join(f"{n} ({why})" for n, why in self.unfinished)
                          + "; the curves end where the shortest sample ends")
         if self.unchecked:
-            parts.append(f"{', '.join(self.unchecked)}: no {sample.RECORD}, settings not "
-                         "compared")
+            parts.append(f"{', '.join(self.unchecked)}: no {sample.RECORD}, settings "
+                         "compared as far as the logs say")
         return f"{self.folder}: " + "; ".join(parts) if parts else ""
 
 
@@ -121,9 +121,30 @@ def load_ensemble(folder, columns=(), unfinished=False):
                          + ", ".join(f"{n} ({why})" for n, why in tables.left_out)
                          + " (--unfinished averages the unfinished and failed ones too)")
     check_settings(folder, tables.names, records)
+    if any(r is None for r in records):
+        check_logged_settings(folder, tables.names)
     if any(r is not None for r in records):
         tables.unchecked = [n for n, r in zip(tables.names, records) if r is None]
     return tables
+
+
+def check_logged_settings(folder, names):
+    """For samples without a record (in.partition, runs by hand): InputError naming those whose
+    first log says other settings than the first sample's (the variables LAMMPS substituted,
+    the box, the atom count; the seed and resume aside): m = 2 samples among m = 4 ones were
+    averaged in without a word (issue 28)."""
+    settings = [(n, sample.run_settings(folder / n)) for n in names]
+    settings = [(n, s) for n, s in settings if s is not None]
+    if not settings:
+        return
+    first, reference = settings[0]
+    other = [(n, sample.setting_differences(reference, s, ignore=("seed",)))
+             for n, s in settings[1:]]
+    other = [(n, found) for n, found in other if found]
+    if other:
+        raise InputError(f"{folder}: samples made with other settings than {first} (from their "
+                         "logs): " + "; ".join(f"{n} ({', '.join(found)})" for n, found in other)
+                         + ": an ensemble's samples differ only in the seed")
 
 
 def ensemble_average(tables, x, y):

@@ -18,7 +18,12 @@ from scipy.sparse.csgraph import maximum_flow
 from .. import InputError
 from ..io import dump
 from ..io.lattice import FLAGSHIP
+from ..runs import sample
 from .ply import boundary_rows, intact_matrix, ply_atoms
+
+
+# the finest --pitch, in spring lengths
+MIN_PITCH = 0.05
 
 
 def holding_profile(positions, pairs, kind, xs, half_width, types=FLAGSHIP):
@@ -73,6 +78,7 @@ def analyse(atom_dump, bond_dump, step=None, half_width=None, pitch=None, types=
     """The timestep, the positions, the holding springs as a fraction of those of the same
     lattice with no spring broken, and the ply's thickness and length, for one snapshot.
     types: the deck's lattice.BondTypes."""
+    sample.check_same_run([("", atom_dump), ("", bond_dump)])
     timestep, positions, pairs, kind = dump.lattice_at(atom_dump, bond_dump, step)
     ply = ply_atoms(len(positions), pairs, kind, types)
     if not ply.any():
@@ -82,12 +88,24 @@ def analyse(atom_dump, bond_dump, step=None, half_width=None, pitch=None, types=
     thickness = py.max() - py.min()
     half_width = 0.35 * thickness if half_width is None else half_width
     pitch = 1.0 if pitch is None else pitch
+    intact = intact_matrix(pairs, kind, types)
+    spacing = (np.linalg.norm(positions[intact[:, 1]] - positions[intact[:, 0]], axis=1).mean()
+               if len(intact) else 1.0)
+    # a cut changes only where it passes a fibre (every half spacing along a row): a finer
+    # pitch repeats the same cuts, and 0.0001 took hours
     if not pitch > 0:
-        raise InputError(f"the pitch must be above 0, not {pitch:g}")
+        raise InputError(f"--pitch must be above 0, not {pitch:g}")
+    if not pitch >= MIN_PITCH * spacing:
+        raise InputError(f"--pitch {pitch:g}: at least {MIN_PITCH:g} of the spring length "
+                         f"s = {spacing:.4g} ({MIN_PITCH * spacing:.4g}): a finer pitch repeats "
+                         "the same cuts")
     if not half_width > 0:
-        raise InputError(f"the half width must be above 0, not {half_width:g}")
+        raise InputError(f"--half-width must be above 0, not {half_width:g}")
     # from half a pitch inside the ends, so that each cut has fibres on both sides
     xs = np.arange(px.min() + half_width + 0.5 * pitch, px.max() - half_width, pitch)
+    if not len(xs):
+        raise InputError(f"no cut fits the ply (length {px.max() - px.min():.4g}) with "
+                         f"--half-width {half_width:g} and --pitch {pitch:g}")
     profile, _ = holding_profile(positions, pairs, kind, xs, half_width, types)
     reference, _ = holding_profile(positions, pairs, types.intact_of(kind), xs,
                                    half_width, types)

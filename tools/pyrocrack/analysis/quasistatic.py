@@ -887,6 +887,12 @@ def run_command(folder, out=None, atoms=None, springs=None, bonds=None, data=Non
                                    for p, name in given.values())
     if log is None and ((folder / sample.FIRST_LOG).is_file()):
         log = folder
+    elif log is not None:
+        # another run's log gave another loading and table steps without a word (issue 28)
+        if not pathlib.Path(log).exists():
+            raise InputError(f"--log {log}: no such file or folder")
+        sample.check_same_run([("", folder), ("--log", log)])
+        sample.check_log_fits_dump("--log", log, atoms)
     schedule, log_steps = read_schedule(log, eps_max, steps)
     scene, snapped = read_scene(atoms, springs, data, atom_types, bond_types)
     if snapped > 1e-7:

@@ -25,7 +25,7 @@ other in some row are one band that branches (a V, an X, a Y), as compute crack/
 the cuts of one crack (`joined`).
 
 `audit` sets these bands against the cracks a count found (their mid-height x ranges, as
-pyrocrack.plot.snapshot.relief_bands reads them from the deck's profile file).
+pyrocrack.analysis.snapshots.relief_bands reads them from the deck's profile file).
 """
 import dataclasses
 

@@ -66,8 +66,28 @@ def read_dump(path):
     return [parse(path, snapshot) for snapshot in split(path)]
 
 
-def snapshot_at(path, step=None):
-    """The snapshot at `step` (default: the last one); InputError if the dump lacks it."""
+def box_of(snapshot):
+    """The box bounds (xlo ylo zlo xhi yhi zhi, as a log prints them) of a snapshot of split(),
+    or None if it has no BOX BOUNDS item."""
+    _, lines, header = snapshot
+    for k, line in enumerate(lines[:header]):
+        if line.startswith("ITEM: BOX BOUNDS"):
+            try:
+                rows = [[float(w) for w in row.split()[:2]] for row in lines[k + 1:k + 4]]
+            except ValueError:
+                return None
+            return [r[0] for r in rows] + [r[1] for r in rows] if len(rows) == 3 else None
+    return None
+
+
+def snapshot_at(path, step=None, box=False):
+    """The snapshot at `step` (default: the last one); InputError if the dump lacks it. With
+    box, also its box bounds (box_of)."""
+    chosen = _chosen(path, step)
+    return (parse(path, chosen), box_of(chosen)) if box else parse(path, chosen)
+
+
+def _chosen(path, step):
     snapshots = split(path)
     chosen = [s for s in snapshots if step is None or s[0] == step]
     if not chosen:
@@ -76,7 +96,7 @@ def snapshot_at(path, step=None):
                 (", ..." if len(steps) > 12 else "") + ")") if steps else ""
         raise InputError(f"{path}: no snapshot" + ("" if step is None else f" at step {step}") +
                          have)
-    return parse(path, chosen[-1])
+    return chosen[-1]
 
 
 def columns(path, snapshot, names):
@@ -95,12 +115,52 @@ def lattice_at(atom_dump, bond_dump, step=None):
     """One timestep of an atom dump (id x y; default its last) and the bond dump (batom1 batom2
     btype) at the same step: the timestep, the positions indexed by atom ID (NaN for IDs not in
     the dump), the bonds' atom pairs and their types."""
-    atoms = snapshot_at(atom_dump, step)
-    bonds = snapshot_at(bond_dump, atoms[0])
+    atoms, atom_box = snapshot_at(atom_dump, step, box=True)
+    bonds, bond_box = snapshot_at(bond_dump, atoms[0], box=True)
+    check_boxes(atoms[0], [(atom_dump, atom_box), (bond_dump, bond_box)])
     atom = columns(atom_dump, atoms, ["id", "x", "y"])
     bond = columns(bond_dump, bonds, ["batom1", "batom2", "btype"])
+    positions = positions_by_id(atom)
+    pairs = np.column_stack([bond["batom1"], bond["batom2"]]).astype(int)
+    check_atoms(positions, pairs, atom_dump, bond_dump, atoms[0])
+    return atoms[0], positions, pairs, bond["btype"].astype(int)
+
+
+def positions_by_id(atom):
+    """The positions (x, y) of an atom dump's columns, indexed by atom ID (NaN for IDs not in
+    it)."""
     ids = atom["id"].astype(int)
+    if not len(ids) or ids.min() < 1:
+        raise InputError("an atom dump without atoms, or with IDs below 1")
     positions = np.full((ids.max() + 1, 2), np.nan)
     positions[ids] = np.column_stack([atom["x"], atom["y"]])
-    pairs = np.column_stack([bond["batom1"], bond["batom2"]]).astype(int)
-    return atoms[0], positions, pairs, bond["btype"].astype(int)
+    return positions
+
+
+def check_atoms(positions, pairs, atom_dump, other_dump, step):
+    """InputError when a dump local's pairs name atoms that the atom dump lacks at `step`."""
+    if not pairs.size:
+        return
+    ids = np.unique(pairs)
+    lacking = (ids < 1) | (ids >= len(positions))
+    lacking[~lacking] = np.isnan(positions[ids[~lacking], 0])
+    lacking = ids[lacking]
+    if len(lacking):
+        raise InputError(f"{other_dump}: step {step} has atoms that {atom_dump} lacks ("
+                         f"{len(lacking)} IDs, e.g. {int(lacking[0])}; it has "
+                         f"{int(np.isfinite(positions[:, 0]).sum())} atoms): another run's dump?")
+
+
+def check_boxes(step, dumps):
+    """InputError when dumps [(path, box_of)] of one step have different boxes: dumps of one
+    run at one step share its box (another ply size, another loading)."""
+    (first, box), *others = dumps
+    for path, other in others:
+        if box and other and not all(abs(a - b) <= 1e-9 * max(1.0, abs(a), abs(b))
+                                     for a, b in zip(box, other)):
+            half = len(box) // 2
+            raise InputError(
+                f"{path}: its box at step {step} is not that of {first} (x {other[0]:.6g} to "
+                f"{other[half]:.6g}, y {other[1]:.6g} to {other[half + 1]:.6g}; there x "
+                f"{box[0]:.6g} to {box[half]:.6g}, y {box[1]:.6g} to {box[half + 1]:.6g}): "
+                "another run's dump?")

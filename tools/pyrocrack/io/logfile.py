@@ -60,3 +60,46 @@ def read_record(paths):
             skip = 1 if keep and steps[keep - 1] == first else 0
             record = {c: record.get(c, [])[:keep] + values[skip:] for c, values in run.items()}
     return record
+
+
+def _box(line):
+    """The six bounds of LAMMPS's "orthogonal box = (xlo ylo zlo) to (xhi yhi zhi)" line."""
+    numbers = line.split("=", 1)[1].replace("(", " ").replace(")", " ").replace("to", " ")
+    try:
+        lo_hi = [float(w) for w in numbers.split()]
+    except ValueError:
+        return None
+    return lo_hi if len(lo_hi) == 6 else None
+
+
+def read_settings(path):
+    """What a log says about the run that wrote it, to match a run's files to it: 'variables',
+    {name: value} of each ${name} LAMMPS substituted in the commands it echoed (it echoes a
+    line, then the line with its first variable replaced, so the two lines give the value; the
+    first value of a name), 'box', the bounds (xlo ylo zlo xhi yhi zhi) of the first box it
+    created or read, its 'box_step' (the first thermo row's step), and 'atoms', the atom count
+    of its last run (None where the log does not say)."""
+    lines = read_lines(path)
+    variables, box, atoms = {}, None, None
+    for k, line in enumerate(lines):
+        start = line.find("${")
+        end = line.find("}", start)
+        if start >= 0 and end > start and k + 1 < len(lines):
+            before, after, echoed = line[:start], line[end + 1:], lines[k + 1]
+            if (echoed.startswith(before) and echoed.endswith(after)
+                    and len(echoed) > len(before) + len(after)):
+                value = echoed[len(before):len(echoed) - len(after)]
+                if "$" not in value and value.strip() == value:
+                    variables.setdefault(line[start + 2:end], value)
+        if box is None and "orthogonal box = (" in line:
+            box = _box(line)
+        if line.startswith("Loop time of ") and line.endswith(" atoms"):
+            words = line.split()
+            atoms = int(words[-2]) if words[-2].isdigit() else atoms
+    if atoms is None:
+        created = [ln.split()[1] for ln in lines if ln.startswith("Created ")
+                   and ln.endswith(" atoms") and ln.split()[1].isdigit()]
+        atoms = int(created[0]) if created else None
+    runs = read_thermo(path)
+    step = int(runs[0]["Step"][0]) if runs else None
+    return {"variables": variables, "box": box, "box_step": step, "atoms": atoms}

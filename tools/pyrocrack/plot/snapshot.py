@@ -1,19 +1,13 @@
 """Snapshots of a lattice: fibres coloured by a per-atom column (e.g. the crack they border), or
-every broken spring drawn as a crack segment (from the deck's dumps of cracks and bonds).
-A plotting module: the figures are matplotlib Figures (no pyplot, no backend chosen here:
-the command line chooses it), returned for the caller to save or inspect."""
+every broken spring drawn as a crack segment. A plotting module: it takes the data
+(pyrocrack.analysis.snapshots reads it from the deck's dumps, profile and log) and returns
+matplotlib Figures (no pyplot, no backend chosen here: the command line chooses it) for the
+caller to save or inspect."""
 import math
-import pathlib
 
 import numpy as np
 
 from .. import InputError
-from ..analysis import through_bands
-from ..analysis.ply import boundary_rows, intact_matrix, ply_atoms
-from ..io import dump, logfile
-from ..io.dump import columns
-from ..io.lattice import FLAGSHIP
-from ..runs import sample
 
 # kinds of broken springs, in drawing order (the last on top): colour, legend text
 KINDS = {
@@ -41,34 +35,6 @@ def crack_segments(positions, pairs, length):
     return np.stack([middle - half, middle + half], axis=1)
 
 
-def broken_springs(positions, cracks, bonds, types=FLAGSHIP):
-    """Atom-ID pairs of the broken springs of each kind with their crack counts, the mean intact
-    matrix spring length s, and which atoms are the ply's (by atom ID).
-    cracks, bonds: columns of the crack and bond dumps; types: lattice.BondTypes."""
-    pairs = np.column_stack([bonds["batom1"], bonds["batom2"]]).astype(int)
-    kind = bonds["btype"]
-    if pairs.size and (pairs.max() >= len(positions) or np.isnan(positions[pairs]).any()):
-        raise InputError("the bond dump has atoms that the atom dump lacks (another run?)")
-    ply = ply_atoms(len(positions), pairs, kind, types)
-    intact = intact_matrix(pairs, kind, types)
-    spacing = np.linalg.norm(positions[intact[:, 1]] - positions[intact[:, 0]], axis=1).mean()
-
-    top_or_bottom, interface, interface_kind = boundary_rows(positions, pairs, kind, ply, spacing,
-                                                             types)
-    broken_interface = interface[np.isin(kind[interface_kind], types.interface_broken)]
-    delaminated = top_or_bottom[broken_interface[:, 0]]
-
-    crack_pairs = np.column_stack([cracks["atom1"], cracks["atom2"]]).astype(int)
-    spanning = cracks["segmentation"] == 1
-    found = {
-        "ends": (broken_interface[~delaminated], 0),
-        "delamination": (broken_interface[delaminated], 0),
-        "other": (crack_pairs[~spanning], len(np.unique(cracks["crack"][~spanning]))),
-        "segmentation": (crack_pairs[spanning], len(np.unique(cracks["crack"][spanning]))),
-    }
-    return found, spacing, ply
-
-
 def strip_count(width, height):
     """Plies longer than 25 thicknesses are cut into stacked strips about 8 thicknesses long,
     so that one broken spring stays visible (3 strips at aspect 26, 5 at 800 x 20 whether or
@@ -85,44 +51,32 @@ THROUGH = ("black", "through-bands of the bond topology (least-holding paths, ru
 BRANCH = "their branches (paths that meet a band's): {branches}"
 
 
-def relief_bands(profile_path, step):
-    """The runs of bins of the segmentation cracks by relief at `step` in the deck's profile
-    file (analysis.ply_load.crack_runs)."""
-    from ..analysis import ply_load
-    profiles = ply_load.read_profile(profile_path)
-    if step not in profiles:
-        raise InputError(f"{profile_path}: no profile at step {step} (has "
-                         f"{', '.join(map(str, list(profiles)[:12]))})")
-    return ply_load.crack_runs(profiles[step])
+# the command's resolution, and the largest image Agg draws (pixels each way)
+DPI = 200
+MAX_PIXELS = 2 ** 16 - 1
 
 
-def strain_at(log, step):
-    """eps/eps_c at `step` from a deck's log, or from a sample folder's record (its logs joined),
-    between two thermo rows in proportion (the deck loads linearly); None if no thermo table
-    with eps/eps_c spans that step."""
-    runs = [sample.read_record(log)] if pathlib.Path(log).is_dir() else logfile.read_thermo(log)
-    for run in runs:
-        steps = run.get("Step", [])
-        if "eps/eps_c" in run and len(steps) and steps[0] <= step <= steps[-1]:
-            return float(np.interp(step, steps, run["eps/eps_c"]))
-    return None
+def figure_height(xlo, xhi, ylo, yhi, count, head):
+    """The height in inches of strip_figure's figure."""
+    strip_height = 11.0 * (yhi - ylo) * count / (xhi - xlo)
+    return head + count * ((0.3 if count > 1 else 0.1) + strip_height + 0.35) + 0.35
 
 
-def when(step, log, atom_dump):
-    """The time of a snapshot for its title: eps/eps_c and the step, from `log` (a log or a
-    sample folder) or, when None, from the logs in the dump's folder (a sample folder or a run
-    by hand); the step alone when neither has eps/eps_c at that step."""
-    strain = None
-    if log is not None:
-        strain = strain_at(log, step)
-    elif sample.logs(pathlib.Path(atom_dump).parent):
-        try:
-            strain = strain_at(pathlib.Path(atom_dump).parent, step)
-        except InputError:    # a log of something else next to the dump: the step will do
-            strain = None
-    if strain is None:
-        return f"step {step}"
-    return rf"$\varepsilon^m/\varepsilon_c$ = {strain:.2f} (step {step})"
+def strips_for(strips, xlo, xhi, ylo, yhi, head):
+    """The strip count: `strips`, or strip_count's. InputError for more strips than make a
+    figure at most MAX_PIXELS high at DPI (--strips 500 of a small ply was a traceback about
+    a 2420 x 131527811 pixel image)."""
+    if strips is None:
+        return strip_count(xhi - xlo, yhi - ylo)
+    if strips < 1:
+        raise InputError(f"--strips must be 1 or more, not {strips}")
+    if figure_height(xlo, xhi, ylo, yhi, strips, head) * DPI > MAX_PIXELS:
+        most = 1
+        while figure_height(xlo, xhi, ylo, yhi, most + 1, head) * DPI <= MAX_PIXELS:
+            most += 1
+        raise InputError(f"--strips {strips}: this ply ({xhi - xlo:.4g} x {yhi - ylo:.4g}) takes "
+                         f"at most {most} (more make the figure over {MAX_PIXELS} pixels high)")
+    return strips
 
 
 def strip_figure(xlo, xhi, ylo, yhi, count, head):
@@ -192,38 +146,32 @@ def colour_groups(value, name):
     return groups, (float(ids.min()), float(ids.max()))
 
 
-def render(atom_dump, color="", step=None, log=None, strips=None):
-    """Figure of one snapshot of an atom dump (columns x y; type if it has it) in stacked strips
-    as render_cracks draws them: each atom a dot of 0.6 lattice spacings, coloured by the
-    per-atom column `color` (0 grey; e.g. the flagship's crack ID) or else by atom type, with a
-    key; the title gives eps/eps_c when `log` (or the dump's folder) has it. Returns the
-    timestep and the Figure."""
+def render(atoms, strips=None):
+    """Figure of one snapshot of an atom dump (analysis.snapshots.Atoms) in stacked strips as
+    render_cracks draws them: each atom a dot of 0.6 lattice spacings, coloured by its
+    colouring column (0 grey; e.g. the flagship's crack ID) or else by atom type, with a key;
+    the title gives the snapshot's time (eps/eps_c where the log has it)."""
     from matplotlib.lines import Line2D
 
-    snapshot = dump.snapshot_at(atom_dump, step)
-    timestep = snapshot[0]
-    by_type = not color and "type" in snapshot[1]
-    atom = columns(atom_dump, snapshot, ["x", "y"] + ([color] if color else [])
-                   + (["type"] if by_type else []))
-    x, y = atom["x"], atom["y"]
+    x, y, color = atoms.x, atoms.y, atoms.color
     area = max(np.ptp(x), 1.0) * max(np.ptp(y), 1.0)
     # the spacing of a triangular lattice of as many sites in the box the atoms fill
     spacing = math.sqrt(2.0 * area / (math.sqrt(3.0) * len(x)))
     xlo, xhi, ylo, yhi = x.min() - spacing, x.max() + spacing, y.min() - spacing, y.max() + spacing
-    count = strips or strip_count(xhi - xlo, yhi - ylo)
     if color:
-        groups, bar = colour_groups(atom[color], color)
-    elif by_type:
+        groups, bar = colour_groups(atoms.values, color)
+    elif atoms.types is not None:
         from matplotlib import colormaps
-        kinds = np.unique(atom["type"])
-        groups = [(atom["type"] == t, [colormaps["tab10"](i % 10)],
-                   f"atom type {t:g}: {(atom['type'] == t).sum()} atoms")
+        kinds = np.unique(atoms.types)
+        groups = [(atoms.types == t, [colormaps["tab10"](i % 10)],
+                   f"atom type {t:g}: {(atoms.types == t).sum()} atoms")
                   for i, t in enumerate(kinds)]
         bar = None
     else:
         groups, bar = [(np.ones(len(x), dtype=bool), "0.3", f"atoms: {len(x)}")], None
-    figure, strips, scale, height = strip_figure(xlo, xhi, ylo, yhi, count,
-                                                 1.6 if bar else 1.1)
+    head = 1.6 if bar else 1.1
+    count = strips_for(strips, xlo, xhi, ylo, yhi, head)
+    figure, strips, scale, height = strip_figure(xlo, xhi, ylo, yhi, count, head)
     dot = (0.6 * spacing * scale) ** 2
     mappable = None
     for axes in strips:
@@ -236,54 +184,40 @@ def render(atom_dump, color="", step=None, log=None, strips=None):
     handles = [Line2D([], [], color=c if isinstance(c, str) else c[0], marker="o",
                       linestyle="", label=text)
                for _, c, text in groups if isinstance(c, (str, list))]
-    title = f"{pathlib.Path(atom_dump).name} at {when(timestep, log, atom_dump)}"
+    title = f"{atoms.name} at {atoms.time}"
     head_texts(figure, height, title + (f", coloured by {color}" if color else ""), handles)
     if mappable is not None:
         bar_axes = figure.add_axes([0.3, 1 - 1.05 / height, 0.4, 0.12 / height])
         figure.colorbar(mappable, cax=bar_axes, orientation="horizontal", label=color)
-    return timestep, figure
+    return figure
 
 
-def render_cracks(atom_dump, crack_dump, bond_dump, step=None, strips=None, profile=None,
-                  log=None, types=FLAGSHIP, through=False):
-    """Figure of the broken springs of one timestep drawn as crack segments over faint fibres,
-    and with the deck's profile file the segmentation cracks by relief as red bands across the
-    ply; with `through` the through-bands of the bond topology (analysis.through_bands) as
-    their least-holding paths, marked under the ply; the title gives eps/eps_c when `log` (or
-    the dump's folder) has it. types: the deck's lattice.BondTypes. Returns the timestep,
-    {kind: (springs, cracks)} (and "relief": (0, cracks) with a profile, "through": (minima,
-    bands) with `through`) and the Figure."""
+def render_cracks(data, strips=None):
+    """Figure of the broken springs of one timestep (analysis.snapshots.Cracks) drawn as crack
+    segments over faint fibres; with the profile's relief bands the segmentation cracks by
+    relief as red bands across the ply; with the through-bands of the bond topology their
+    least-holding paths, marked under the ply; the title gives the time (eps/eps_c where the
+    log has it). Returns {kind: (springs, cracks)} (and "relief": (0, cracks) with a profile,
+    "through": (minima, bands) with through-bands) and the Figure."""
     from matplotlib.collections import LineCollection
     from matplotlib.lines import Line2D
 
-    atoms = dump.snapshot_at(atom_dump, step)
-    timestep = atoms[0]
-    crack_snapshot = dump.snapshot_at(crack_dump, timestep)
-    bond_snapshot = dump.snapshot_at(bond_dump, timestep)
-    atom = columns(atom_dump, atoms, ["id", "x", "y"])
-    ids = atom["id"].astype(int)
-    positions = np.full((ids.max() + 1, 2), np.nan)
-    positions[ids] = np.column_stack([atom["x"], atom["y"]])
-    bond = columns(bond_dump, bond_snapshot, ["batom1", "batom2", "btype"])
-    found, spacing, ply = broken_springs(
-        positions,
-        columns(crack_dump, crack_snapshot, ["atom1", "atom2", "crack", "segmentation"]),
-        bond, types)
+    positions, spacing, found, ids = data.positions, data.spacing, data.found, data.ids
+    atom = {"x": data.x, "y": data.y}
     segments = {k: crack_segments(positions, pairs, spacing / math.sqrt(3.0))
                 for k, (pairs, _) in found.items()}
-    bands = relief_bands(profile, timestep) if profile else []
+    profile, bands = data.bands is not None, data.bands or []
+    found_bands = data.through
+    through = found_bands is not None
     if through:
-        found_bands = through_bands.find(
-            positions, np.column_stack([bond["batom1"], bond["batom2"]]).astype(int),
-            bond["btype"].astype(int), types)
         # each band's least-holding minimum filled, its branches hollow
         heads = {min(g, key=lambda k: found_bands.holding[found_bands.bins[k]])
                  for g in found_bands.groups}
-    fibre, beam = ply[ids], ~ply[ids]
+    fibre, beam = data.ply[ids], ~data.ply[ids]
 
     xlo, xhi = atom["x"].min() - spacing, atom["x"].max() + spacing
     ylo, yhi = atom["y"].min() - spacing, atom["y"].max() + spacing
-    count = strips or strip_count(xhi - xlo, yhi - ylo)
+    count = strips_for(strips, xlo, xhi, ylo, yhi, 1.1)
     figure, panels, scale, height = strip_figure(xlo, xhi, ylo, yhi, count, 1.1)
     dot_size = (0.35 * spacing * scale) ** 2
     line_width = min(max(0.15 * scale, 1.0), 2.5)
@@ -326,7 +260,7 @@ def render_cracks(atom_dump, crack_dump, bond_dump, step=None, strips=None, prof
                               label=BRANCH.format(branches=minima - groups))]
     handles += [Line2D([], [], color=c, marker="o", linestyle="", label=text)
                 for c, text in (("0.82", "fibres of the ply"), ("0.45", "rigid beams"))]
-    head_texts(figure, height, f"Broken springs at {when(timestep, log, atom_dump)} (mean intact "
+    head_texts(figure, height, f"Broken springs at {data.time} (mean intact "
                f"spring length s = {spacing:.3g}; crack segments of length s/$\\sqrt{{3}}$)",
                handles)
-    return timestep, counts, figure
+    return counts, figure

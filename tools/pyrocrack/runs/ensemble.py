@@ -51,7 +51,39 @@ def parse_seeds(text):
     twice = sorted({s for s in seeds if seeds.count(s) > 1})
     if twice:
         raise InputError(f"--seeds {text}: seed {', '.join(map(str, twice))} given twice")
+    if min(seeds) < 1:
+        # LAMMPS's random seeds are positive: seed 0 failed once per sample
+        raise InputError(f"--seeds {text}: seeds are 1 or more (LAMMPS takes positive seeds)")
     return seeds
+
+
+def parse_variables(pairs):
+    """--var NAME=VALUE ... -> {NAME: VALUE}; a name given twice is an error (`--var nx=30
+    nx=40` kept the last without a word)."""
+    wrong = [v for v in pairs if "=" not in v or not v.split("=", 1)[0]]
+    if wrong:
+        raise InputError(f"--var takes NAME=VALUE, not {' '.join(wrong)}")
+    variables = {}
+    for pair in pairs:
+        name, value = pair.split("=", 1)
+        if name in variables:
+            raise InputError(f"--var {name} given twice ({name}={variables[name]}, "
+                             f"{name}={value})")
+        variables[name] = value
+    return variables
+
+
+def check_out(out):
+    """The samples' folder: a file of that name is refused before anything runs (it failed
+    once per sample)."""
+    path = pathlib.Path(out)
+    for above in [path, *path.parents]:
+        if above.exists():
+            if not above.is_dir():
+                raise InputError(f"--out {out}: {above} is a file, not a folder")
+            if not os.access(above, os.W_OK | os.X_OK):
+                raise InputError(f"--out {out}: {above} is not writable")
+            return
 
 
 def mpi_env():
@@ -143,14 +175,7 @@ def record_of(deck, seed, variables, version):
             **version}
 
 
-def same_value(a, b):
-    """Two values of a variable are the same when equal as text or as numbers (200 and 200.0)."""
-    if a == b:
-        return True
-    try:
-        return float(a) == float(b)
-    except (TypeError, ValueError):
-        return False
+same_value = sample.same_value
 
 
 def settings(old, new, same_deck):
@@ -368,7 +393,10 @@ def run_ensemble(lmp, deck, seeds, out, variables=None, nprocs=1, popen=subproce
 
     if not pathlib.Path(deck).is_file():
         raise InputError(f"{deck}: no such deck")
+    if nprocs < 1:
+        raise InputError(f"--np must be 1 or more, not {nprocs}")
     check_variables(deck, variables or {})
+    check_out(out)
     version = lammps_version(lmp)
     outcome = {}
     with tqdm(seeds, unit="sample", file=bar_file or sys.stderr, disable=None,

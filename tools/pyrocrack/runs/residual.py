@@ -335,6 +335,24 @@ def deck_variables(run, step, probe_strain=None, ftol=None, maxiter=None):
     return variables
 
 
+def check_options(nprocs=1, k=None, probe_strain=None, ftol=None, maxiter=None):
+    """The options, before any probe runs: each error names the option (a --k -5 was a minimize
+    force tolerance error, a --probe=0 a "Divide by 0" of the deck, and a --maxiter 0 wrote an
+    unsettled state's numbers with exit code 0)."""
+    if nprocs < 1:
+        raise InputError(f"--np must be 1 or more, not {nprocs}")
+    if k is not None and not (k > 0 and math.isfinite(k)):
+        raise InputError(f"--k must be above 0 (the matrix springs' stiffness), not {k:g}")
+    if probe_strain is not None and not (probe_strain != 0 and math.isfinite(probe_strain)):
+        raise InputError(f"--probe must be a strain other than 0 (the deck's is -1e-6), not "
+                         f"{probe_strain:g}")
+    if ftol is not None and not (ftol > 0 and math.isfinite(ftol)):
+        raise InputError(f"--ftol must be above 0, not {ftol:g}")
+    if maxiter is not None and maxiter < 1:
+        raise InputError(f"--maxiter must be 1 or more, not {maxiter} (minimize's iteration "
+                         "limit; the deck's is 200000)")
+
+
 def check_deck(deck):
     deck = pathlib.Path(deck)
     if not deck.exists():

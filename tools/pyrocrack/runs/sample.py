@@ -187,3 +187,133 @@ def clear_resumes(folder):
     for path in [*folder.glob("log.resumed*.lammps"), *folder.glob("*" + PART),
                  *(p for _, p in restarts(folder))]:
         path.unlink()
+
+
+# --- which run a file is of -----------------------------------------------------------------
+
+def same_value(a, b):
+    """Two values of a variable are the same when equal as text or as numbers (200 and 200.0)."""
+    if a == b:
+        return True
+    try:
+        return float(a) == float(b)
+    except (TypeError, ValueError):
+        return False
+
+
+def run_settings(path):
+    """What identifies the run a log, a sample folder or a dump's folder is of
+    (logfile.read_settings: the variables LAMMPS substituted, the box, the atom count), from
+    the folder's first log, or for a folder without a log from its sample.json (its variables
+    and the deck's defaults); None where neither says."""
+    import json
+    path = pathlib.Path(path)
+    if path.is_file():
+        return dict(logfile.read_settings(path), source=str(path))
+    found = logs(path)
+    if found:
+        return dict(logfile.read_settings(found[0][1]), source=str(found[0][1]))
+    if (path / RECORD).is_file():
+        try:
+            record = json.loads((path / RECORD).read_text())
+        except ValueError:
+            return None
+        values = {n: v for n, v in record.get("deck_defaults", {}).items() if v is not None}
+        values.update(record.get("variables", {}))
+        return {"variables": values, "box": None, "box_step": None, "atoms": None,
+                "source": str(path / RECORD)}
+    return None
+
+
+# variables whose values differ between the logs of one run (resume) or that are not settings
+NOT_SETTINGS = ("resume",)
+
+
+def setting_differences(first, other, ignore=()):
+    """What differs between two runs' settings (run_settings), in words: "seed 1 -> 2",
+    "atoms 252 -> 322", the box; only what both say is compared."""
+    found = []
+    a, b = first["variables"], other["variables"]
+    for name in sorted(set(a) & set(b)):
+        if name not in ignore and name not in NOT_SETTINGS and not same_value(a[name], b[name]):
+            found.append(f"{name} {a[name]} -> {b[name]}")
+    if first.get("atoms") is not None and other.get("atoms") is not None \
+            and first["atoms"] != other["atoms"]:
+        found.append(f"atoms {first['atoms']} -> {other['atoms']}")
+    if first.get("box") and other.get("box") and first.get("box_step") == other.get("box_step") \
+            and not boxes_agree(first["box"], other["box"]):
+        found.append(f"box {box_text(first['box'])} -> {box_text(other['box'])}")
+    return found
+
+
+def boxes_agree(a, b, tolerance=1e-5):
+    """Two boxes' bounds alike to the digits a log prints them with (7)."""
+    scale = max(1.0, *(abs(v) for v in a), *(abs(v) for v in b))
+    return len(a) == len(b) and all(abs(x - y) <= tolerance * scale for x, y in zip(a, b))
+
+
+def box_text(bounds):
+    """(xlo ylo zlo) to (xhi yhi zhi) as LAMMPS prints a box."""
+    half = len(bounds) // 2
+    return (f"({' '.join(f'{v:.6g}' for v in bounds[:half])}) to "
+            f"({' '.join(f'{v:.6g}' for v in bounds[half:])})")
+
+
+def run_of(path):
+    """Where the settings of the run of a file come from: a dump's folder (its logs, its
+    sample.json), a log itself, a folder itself."""
+    path = pathlib.Path(path)
+    if path.is_dir():
+        return path
+    with open(path, "rb") as handle:
+        head = handle.read(16)
+    # a dump (ITEM: ...) or a fix ave/time file (# ...) is of the run of its folder
+    return path.parent if head.startswith((b"ITEM: ", b"# ")) else path
+
+
+def check_same_run(files):
+    """files: [(option, path)] of files that must be of one run (the first is the reference: the
+    atom dump, a run's folder). InputError naming the first file of another run and what
+    differs, where their logs (or records) say; files in one folder are taken as one run's."""
+    reference, seen = None, set()
+    for option, path in files:
+        source = run_of(path)
+        if source.resolve() in seen:
+            continue
+        seen.add(source.resolve())
+        settings = run_settings(source)
+        if settings is None:
+            continue
+        if reference is None:
+            reference = (option, path, settings)
+            continue
+        found = setting_differences(reference[2], settings)
+        if found:
+            first = f"{reference[0]} {reference[1]}" if reference[0] else str(reference[1])
+            this = f"{option} {path}" if option else str(path)
+            raise InputError(f"{this} is of another run than {first}: "
+                             f"{', '.join(found)} (from {reference[2]['source']} and "
+                             f"{settings['source']})")
+
+
+def check_log_fits_dump(option, log, atom_dump):
+    """InputError when the log (or sample folder) `log` given with `option` is of another run
+    than the atom dump: the box it created, or its atom count, is not the dump's at the log's
+    first step (another ply size); files in one folder are not compared."""
+    if run_of(log).resolve() == run_of(atom_dump).resolve():
+        return
+    settings = run_settings(log)
+    if not settings or settings["box_step"] is None:
+        return
+    try:
+        snapshot, box = dump.snapshot_at(atom_dump, settings["box_step"], box=True)
+    except InputError:
+        return    # the dump lacks that step: nothing to compare
+    found = []
+    if settings["box"] and box and not boxes_agree(settings["box"], box):
+        found.append(f"box {box_text(box)} there, {box_text(settings['box'])} in the log")
+    if settings["atoms"] is not None and len(snapshot[2]) != settings["atoms"]:
+        found.append(f"{len(snapshot[2])} atoms there, {settings['atoms']} in the log")
+    if found:
+        raise InputError(f"{option} {log} is of another run than {atom_dump} (step "
+                         f"{settings['box_step']}: {'; '.join(found)})")

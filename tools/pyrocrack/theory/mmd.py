@@ -15,7 +15,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .. import InputError
-from ..io.text import read_pairs
+from ..io.text import read_pairs, read_text
 from . import nairn
 
 PARAMETER_FILE = "pyrolysis_laminate.json"
@@ -25,6 +25,10 @@ MM = 1.0e-3
 DEFAULT_THICKNESSES_MM = (0.1, 0.2, 0.3, 0.4, 0.5)
 DEFAULT_TEMPERATURE_K = 773.0     # where the paper's misfit changes sign (section "constcomp")
 LARGEST_PLAUSIBLE_STRAIN = 0.2    # a misfit beyond this is a table in percent, not elastic
+# load steps of a history: the default resolves the curves; each step takes about 0.1 ms a
+# laminate, so the most, 100000, takes about a minute for the paper's five thicknesses
+# (--steps 10000000 ran for hours)
+DEFAULT_STEPS, MIN_STEPS, MAX_STEPS = 2000, 10, 100000
 
 # The bonded half length L = (a - d) / t1 of the cells runs down this grid as cracks and
 # delaminations grow (one grid step 2.3e-4 of L); its first point stands for "no crack yet".
@@ -40,11 +44,14 @@ def load_parameters(path=None):
     """The laminate data (the shipped file of the paper's values unless a path is given)."""
     source = default_parameter_path() if path is None else pathlib.Path(path)
     try:
-        params = json.loads(source.read_text(encoding="utf-8"))
+        params = json.loads(read_text(source))
     except FileNotFoundError:
         raise InputError(f"{source}: no such parameter file") from None
     except json.JSONDecodeError as error:
         raise InputError(f"{source}: not JSON ({error})") from None
+    if not isinstance(params, dict) or not isinstance(params.get("properties", {}), dict):
+        raise InputError(f"{source}: not a parameter file (a JSON object with \"properties\", "
+                         "as pyrocrack/data/pyrolysis_laminate.json)")
     missing = [n for n in PROPERTY_NAMES if n not in params.get("properties", {})]
     missing += [k for k in ("G_mc_J_per_m2", "eps_c", "temperature_laws_valid_above_K")
                 if k not in params]
@@ -55,15 +62,23 @@ def load_parameters(path=None):
 
 def property_value(name, entry, T):
     """A property at temperature T (K) in SI units, from its law in the parameter file."""
+    if not isinstance(entry, dict):
+        raise InputError(f"property {name}: not an object with a law ({entry!r})")
     law = entry.get("law")
-    if law == "linear":
-        value = entry["a"] * T + entry["b"]
-    elif law == "reciprocal":
-        value = entry["a"] / T + entry["b"]
-    elif law == "constant":
-        value = entry["value"]
-    else:
-        raise InputError(f"property {name}: unknown law {law!r} (linear, reciprocal, constant)")
+    try:
+        if law == "linear":
+            value = float(entry["a"]) * T + float(entry["b"])
+        elif law == "reciprocal":
+            value = float(entry["a"]) / T + float(entry["b"])
+        elif law == "constant":
+            value = float(entry["value"])
+        else:
+            raise InputError(f"property {name}: unknown law {law!r} (linear, reciprocal, "
+                             "constant)")
+    except KeyError as missing:
+        raise InputError(f"property {name}: its {law} law lacks {missing}") from None
+    except (TypeError, ValueError):
+        raise InputError(f"property {name}: its {law} law's values are not numbers") from None
     unit = entry.get("unit", "1")
     if unit not in UNIT_FACTORS:
         raise InputError(f"property {name}: unknown unit {unit!r} (GPa or 1)")
