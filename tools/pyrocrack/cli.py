@@ -259,7 +259,24 @@ def cmd_mmd(args):
 
 
 class Parser(argparse.ArgumentParser):
-    """Option mistakes too are one line and exit code 1, like the tools' other errors."""
+    """Option mistakes too are one line and exit code 1, like the tools' other errors. An
+    intermixed parser takes its positionals between its options (`thermo LOG A --run 1 B`:
+    argparse alone fills a positional of nargs="*" once, before the first option)."""
+
+    def __init__(self, *args, intermixed=False, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.intermixed, self._intermixing = intermixed, False
+
+    def parse_known_args(self, args=None, namespace=None):
+        # the sub-command's parser is called through this method; argparse's intermixed parse
+        # calls it again, for its two passes
+        if self.intermixed and not self._intermixing:
+            self._intermixing = True
+            try:
+                return self.parse_known_intermixed_args(args, namespace)
+            finally:
+                self._intermixing = False
+        return super().parse_known_args(args, namespace)
 
     def error(self, message):
         self.exit(1, f"{self.prog}: {message} (see {self.prog} --help)\n")
@@ -283,11 +300,9 @@ UNFINISHED = ("average the unfinished and failed samples too, up to the shortest
               "(default: only finished ones; the others are named on stderr)")
 
 
-def build_parser():
-    parser = Parser(prog="pyrocrack", description=__doc__)
-    sub = parser.add_subparsers(dest="command", required=True)
-
-    thermo = sub.add_parser("thermo", help="print the thermo table of a LAMMPS log, or the "
+def add_thermo(sub):
+    """pyrocrack thermo LOG [COLUMN ...] [--run N], columns and options in any order."""
+    thermo = sub.add_parser("thermo", intermixed=True, help="print the thermo table of a LAMMPS log, or the "
                             "whole record of a sample folder (its logs joined)")
     thermo.add_argument("log", help="LAMMPS log file, or a sample folder of `ensemble`")
     thermo.add_argument("--run", type=int, default=None, help="which run of the log, from 0 "
@@ -295,6 +310,9 @@ def build_parser():
     thermo.add_argument("columns", nargs="*", help="columns to print (default: all)")
     thermo.set_defaults(func=cmd_thermo)
 
+
+def add_ensemble(sub):
+    """The options of pyrocrack ensemble."""
     runs = sub.add_parser("ensemble", help="run a deck for many seeds; skips finished samples, "
                           "resumes interrupted ones, refuses those made by other settings")
     runs.add_argument("deck", help="LAMMPS input deck (what it must do: docs/tools.md)")
@@ -314,6 +332,9 @@ def build_parser():
                       "kept as log.failed.lammps)")
     runs.set_defaults(func=cmd_ensemble)
 
+
+def add_average(sub):
+    """The options of pyrocrack average."""
     average = sub.add_parser("average", help="average thermo curves over the samples of an "
                              "ensemble (mean and standard error)")
     average.add_argument("out", help="the ensemble folder")
@@ -324,6 +345,9 @@ def build_parser():
     average.add_argument("--unfinished", action="store_true", help=UNFINISHED)
     average.set_defaults(func=cmd_average)
 
+
+def add_snapshot(sub):
+    """The options of pyrocrack snapshot."""
     snap = sub.add_parser("snapshot", help="draw a snapshot of an atom dump into a PNG file")
     snap.add_argument("dump")
     snap.add_argument("png")
@@ -347,6 +371,9 @@ def build_parser():
     add_type_options(snap, "with --cracks: ")
     snap.set_defaults(func=cmd_snapshot)
 
+
+def add_cuts(sub):
+    """The options of pyrocrack cuts."""
     cut = sub.add_parser("cuts", help="how many intact springs hold the ply together across "
                          "each position: crack bands without a crack rule")
     cut.add_argument("dump", help="atom dump (id x y)")
@@ -362,6 +389,9 @@ def build_parser():
     add_type_options(cut)
     cut.set_defaults(func=cmd_cuts)
 
+
+def add_quasistatic(sub):
+    """The options of pyrocrack quasistatic."""
     static = sub.add_parser("quasistatic", help="the quasi-static limit of a run of "
                             "examples/pyrolysis/in.pyrolysis: equilibrium at every strain, springs "
                             "broken one at a time (docs/quasistatic.md)")
@@ -392,6 +422,9 @@ def build_parser():
     add_type_options(static)
     static.set_defaults(func=cmd_quasistatic)
 
+
+def add_curves(sub):
+    """The options of pyrocrack curves."""
     plot = sub.add_parser("curves", help="figure of thermo curves of several ensembles: mean "
                           "and standard error over the seeds, one panel per quantity")
     plot.add_argument("ensembles", nargs="+", help="ensemble folders (seed-*/log.lammps)")
@@ -410,6 +443,9 @@ def build_parser():
                       "none; default: what line and band are)")
     plot.set_defaults(func=cmd_curves)
 
+
+def add_residual(sub):
+    """The options of pyrocrack residual."""
     res = sub.add_parser("residual", help="the residual stiffness of a run's damaged ply: each "
                          "restart file settled and probed by examples/residual/in.residual "
                          "(E_x/E0, G/G0; docs/residual.md)")
@@ -449,6 +485,9 @@ def build_parser():
                      "a finished probe of the same restart, deck and settings is reused)")
     res.set_defaults(func=cmd_residual)
 
+
+def add_mmd(sub):
+    """The options of pyrocrack mmd."""
     model = sub.add_parser("mmd", help="the paper's analytic MMD model: segmentation crack "
                            "density and delamination of the 90° ply (Hashin, Nairn) against "
                            "strain or temperature (docs/mmd.md)")
@@ -486,18 +525,21 @@ def build_parser():
     model.add_argument("--png", help="crack density figure")
     model.add_argument("--saturation-png", help="saturation and onsets against ply thickness")
     model.set_defaults(func=cmd_mmd)
+
+
+COMMANDS = (add_thermo, add_ensemble, add_average, add_snapshot, add_cuts, add_quasistatic, add_curves, add_residual, add_mmd)
+
+
+def build_parser():
+    parser = Parser(prog="pyrocrack", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    for add in COMMANDS:
+        add(sub)
     return parser
 
 
 def main(argv=None):
-    parser = build_parser()
-    args, extra = parser.parse_known_args(argv)
-    # argparse fills `thermo LOG COLUMN...` before an option, so columns after --run come back
-    # unparsed: they are columns too
-    if extra and args.command == "thermo" and not any(e.startswith("-") for e in extra):
-        args.columns += extra
-    elif extra:
-        parser.error(f"unrecognized arguments: {' '.join(extra)}")
+    args = build_parser().parse_args(argv)
     try:
         if args.command in FIGURES:
             import matplotlib

@@ -61,3 +61,23 @@ def test_only_the_command_line_chooses_the_backend(tmp_path, monkeypatch):
     assert chosen == []
     assert cli.main(["snapshot", str(atoms), str(tmp_path / "a.png")]) == 0
     assert chosen == [("Agg",)]
+
+
+def test_thermo_takes_columns_on_both_sides_of_its_options():
+    """issue 28, item 3: main() re-parsed argparse's leftovers for `thermo LOG A --run 0 B`;
+    the parser takes them itself now (an intermixed sub-parser)."""
+    args = cli.build_parser().parse_args(["thermo", "log", "A", "--run", "0", "B"])
+    assert (args.log, args.columns, args.run) == ("log", ["A", "B"], 0)
+    with pytest.raises(SystemExit):
+        cli.build_parser().parse_args(["thermo", "log", "A", "--bogus"])
+
+
+def test_one_small_function_per_command():
+    """issue 28, item 3: build_parser was 203 lines; each command's options are a function."""
+    import inspect
+    commands = cli.build_parser()._subparsers._group_actions[0].choices
+    for name in commands:
+        add = getattr(cli, f"add_{name}")
+        assert len(inspect.getsource(add).splitlines()) <= 60, name
+    assert len(inspect.getsource(cli.build_parser).splitlines()) <= 10
+    assert "parse_known_args" not in inspect.getsource(cli.main)

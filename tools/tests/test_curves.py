@@ -281,16 +281,21 @@ def test_a_reader_that_stops_early_loses_nothing(tmp_path):
     for seed in (1, 2):
         sample(tmp_path / "big", seed, x, x * seed)
     png = tmp_path / "a.png"
+    # the command imports the checkout's tools: it must leave no __pycache__ there (issue 28,
+    # item 3: this test wrote one, its environment lacking PYTHONDONTWRITEBYTECODE)
+    caches = {p: p.stat().st_mtime_ns for p in tools.rglob("*.pyc")}
     for arguments in (["average", str(tmp_path / "big"), "--x", "eps/eps_c", "--y",
                        "broken/bonds", "--png", str(png)],
                       ["thermo", str(tmp_path / "big" / "seed-1" / "log.lammps")]):
         pipeline = subprocess.run(
             f"{sys.executable} -m pyrocrack {' '.join(arguments)} | head -1", shell=True,
-            cwd=tools, capture_output=True, text=True,
-            env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(tools)})
+            cwd=tmp_path, capture_output=True, text=True,
+            env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(tools),
+                 "PYTHONDONTWRITEBYTECODE": "1"})
         assert pipeline.returncode == 0 and pipeline.stderr == "", pipeline.stderr
         assert len(pipeline.stdout.splitlines()) == 1
     assert png.stat().st_size > 0
+    assert {p: p.stat().st_mtime_ns for p in tools.rglob("*.pyc")} == caches
 
 
 def test_failed_and_unfinished_samples_are_named_and_left_out(tmp_path, capsys):
