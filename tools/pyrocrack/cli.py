@@ -302,8 +302,8 @@ UNFINISHED = ("average the unfinished and failed samples too, up to the shortest
 
 def add_thermo(sub):
     """pyrocrack thermo LOG [COLUMN ...] [--run N], columns and options in any order."""
-    thermo = sub.add_parser("thermo", intermixed=True, help="print the thermo table of a LAMMPS log, or the "
-                            "whole record of a sample folder (its logs joined)")
+    thermo = sub.add_parser("thermo", intermixed=True, help="print the thermo table of a LAMMPS "
+                            "log, or the whole record of a sample folder (its logs joined)")
     thermo.add_argument("log", help="LAMMPS log file, or a sample folder of `ensemble`")
     thermo.add_argument("--run", type=int, default=None, help="which run of the log, from 0 "
                         "(default: the last, -1)")
@@ -384,7 +384,8 @@ def add_cuts(sub):
                      "undamaged lattice holds there (default 0.25)")
     cut.add_argument("--half-width", type=float, default=None,
                      help="half width of the band a cut may wander in (default 0.35 t)")
-    cut.add_argument("--pitch", type=float, default=None, help="step of the positions (default 1)")
+    cut.add_argument("--pitch", type=float, default=None, help="step of the positions, at least "
+                     "0.05 spring lengths (default 1)")
     cut.add_argument("--csv", help="also write the profile: x and the holding fraction")
     add_type_options(cut)
     cut.set_defaults(func=cmd_cuts)
@@ -527,7 +528,8 @@ def add_mmd(sub):
     model.set_defaults(func=cmd_mmd)
 
 
-COMMANDS = (add_thermo, add_ensemble, add_average, add_snapshot, add_cuts, add_quasistatic, add_curves, add_residual, add_mmd)
+COMMANDS = (add_thermo, add_ensemble, add_average, add_snapshot, add_cuts, add_quasistatic,
+            add_curves, add_residual, add_mmd)
 
 
 def build_parser():
