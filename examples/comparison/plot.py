@@ -90,7 +90,8 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    figure, (strain, thick) = plt.subplots(1, 2, figsize=(13, 5))
+    figure, (strain, thick) = plt.subplots(1, 2, figsize=(13, 6.2))
+    highest = EXPERIMENT
     equal = mmd_curves(mmd.OuterPlies(lam=1.0))
     for t, x, curve in equal:
         strain.plot(x, curve.nseg_t_over_l, color="tab:gray", lw=1,
@@ -106,13 +107,13 @@ def main():
         strain.plot(grid, mean, color=colour, lw=2,
                     label=f"simulation m = {m}, 800 × 20, mean of {n} (band: ± s.e.)")
         strain.fill_between(grid, mean - error, mean + error, color=colour, alpha=0.3)
+        highest = max(highest, float(np.max(mean + error)))
     strain.axhline(EXPERIMENT, color="k", ls="--", label="experiment: saturation ≥ 0.68")
     strain.set_xlabel("ε^m / ε_c (simulation)  ·  misfit / ε_c (MMD)")
     strain.set_ylabel("segmentation crack density N_seg · t / l")
     strain.set_xlim(0, 6.2)
-    strain.set_ylim(0, 0.9)
     strain.set_title("(a) crack density against strain", fontsize=10)
-    strain.legend(fontsize=7.5, loc="lower right")
+    strain.legend(fontsize=7.5, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=1)
     strain.grid(alpha=0.3)
 
     study = pathlib.Path(args.thickness)
@@ -128,9 +129,11 @@ def main():
         print(f"ny = {rows[-1]}: Nseg_t/l {means[-1]:.3f} ± {errors[-1]:.3f}, "
               f"cuts ≤ 25 % {mean:.3f} ± {error:.3f}")
     if rows:
+        highest = max(highest, max(m + e for m, e in zip(means, errors)),
+                      max(m + e for m, e in zip(free, free_errors)))
         thick.errorbar(rows_to_mm(rows), means, yerr=errors, fmt="o-", color="tab:blue",
-                       capsize=3, label="simulation m = 4, N_seg t/l at ε^m/ε_c = 6.2 by the "
-                       "deck's Nseg_t/l (by relief; in logs before 16 Dec 2026 the paper's rule)")
+                       capsize=3, label="simulation m = 4, N_seg t/l at the end (ε^m/ε_c = 6.2), "
+                       "the deck's Nseg_t/l (the count by relief)")
         thick.errorbar(rows_to_mm(rows), free, yerr=free_errors, fmt="D-", color="tab:cyan",
                        capsize=3, label="simulation m = 4, rule-free: crack bands holding "
                        "≤ 25 % of their springs (pyrocrack cuts)")
@@ -142,12 +145,12 @@ def main():
     thick.axhline(EXPERIMENT, color="k", ls="--", label="experiment: ≥ 0.68")
     thick.set_xlabel("90° ply thickness t (mm; simulation: rows mapped with s = 8.6 µm)")
     thick.set_ylabel("saturation of N_seg · t / l")
-    thick.set_ylim(0, 0.9)
     thick.set_title("(b) saturation against ply thickness", fontsize=10)
     top = thick.secondary_xaxis("top", functions=(mm_to_rows, rows_to_mm))
     top.set_xlabel("simulation rows ny")
-    thick.legend(fontsize=7.5, loc="upper right")
-    thick.set_ylim(0, 1.05)
+    thick.legend(fontsize=7.5, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=1)
+    for axes in (strain, thick):
+        axes.set_ylim(0, 1.08 * highest)
     thick.grid(alpha=0.3)
     figure.suptitle("Simulation, analytic model (MMD: Hashin's stresses, Nairn's energy release "
                     "rates) and experiment, as the paper's comparison figure", fontsize=10)

@@ -80,7 +80,7 @@ def test_figure_has_a_panel_per_quantity_with_labels_and_legend(two_ensembles):
                  for t, label in zip(tables, ["m=2", "m=4"])]
     figure = curve_figures.plot_ensembles(ensembles, "eps/eps_c", ["broken/bonds", "Nseg_t/l"])
     left, right = figure.axes
-    assert left.get_ylabel() == "$N_{cracks}/N_{bonds}$ (dimensionless)"
+    assert left.get_ylabel() == "broken / all matrix springs $N_{broken}/N_{bonds}$"
     assert right.get_ylabel() == r"$N_{seg}\,t/l$ (dimensionless)"
     assert left.get_xlabel() == r"$\varepsilon^m/\varepsilon_c$ (dimensionless)"
     # one legend below the panels, hiding no band, saying what line and band are
@@ -405,3 +405,6 @@ def test_an_undefined_quantity_is_averaged_where_samples_define_it(tmp_path):
     twins = [a for a in figure.axes if a.get_ylabel().startswith("samples defining it")]
     assert len(twins) == 1
     assert list(twins[0].lines[0].get_ydata()) == [0, 1, 2, 3]
+    # a count of samples has whole ticks only (issue 28, item 12: they were fractional)
+    ticks = [t for t in twins[0].get_yticks() if 0 <= t <= 3]
+    assert ticks and all(float(t).is_integer() for t in ticks), ticks

@@ -11,8 +11,9 @@ LABELS = {
     "Step": "timestep",
     "eps": r"matrix strain $\varepsilon^m$ (dimensionless)",
     "eps/eps_c": r"$\varepsilon^m/\varepsilon_c$ (dimensionless)",
-    "broken": r"broken matrix springs $N_{cracks}$ (count)",
-    "broken/bonds": r"$N_{cracks}/N_{bonds}$ (dimensionless)",
+    "broken": r"broken matrix springs $N_{broken}$ (count)",
+    # the paper writes N_cracks / N_bonds for the fraction of the matrix springs broken
+    "broken/bonds": r"broken / all matrix springs $N_{broken}/N_{bonds}$",
     "cracks": "cracks (count)",
     "Nseg": r"segmentation cracks $N_{seg}$ (count)",
     "Nseg_t/l": r"$N_{seg}\,t/l$ (dimensionless)",
@@ -20,6 +21,8 @@ LABELS = {
     "porosity": "total porosity (area fraction)",
     "closed": "closed porosity (area fraction)",
     "open": "open porosity (area fraction)",
+    "load": r"ply's load / undamaged ply's $N/N_0$ (dimensionless)",
+    "matrix_broken": "broken matrix springs (count)",
     "delam_top": "broken interface springs, top (count)",
     "delam_bottom": "broken interface springs, bottom (count)",
     "PotEng": "potential energy (LJ units)",
@@ -73,6 +76,7 @@ def plot_ensembles(ensembles, x, ys, temperature=None, title=DEFAULT_TITLE):
     from matplotlib.figure import Figure
     from matplotlib.legend_handler import HandlerTuple
     from matplotlib.patches import Patch
+    from matplotlib.ticker import MaxNLocator
 
     rows, columns = panel_grid(len(ys))
     width = max(6.4, 4.8 * columns)
@@ -103,6 +107,7 @@ def plot_ensembles(ensembles, x, ys, temperature=None, title=DEFAULT_TITLE):
                 counts.step(ensemble.x, ensemble.defined[y], where="mid", color="0.5",
                             linewidth=0.8, linestyle=":")
             counts.set_ylabel("samples defining it (dotted)", color="0.4")
+            counts.yaxis.set_major_locator(MaxNLocator(integer=True))
             counts.set_ylim(0, 1.05 * max(e.samples for e in ensembles))
         # no margin on x: a temperature axis must not reach beyond the data
         axes.set_xlim(min(e.x[0] for e in ensembles), max(e.x[-1] for e in ensembles))
