@@ -123,7 +123,8 @@ namespace quasistatic {
   };
 
   struct Counters {
-    long factorisations = 0, solves = 0, downdates = 0, newton = 0, tries = 0;
+    long factorisations = 0, solves = 0, downdates = 0, newton = 0, tries = 0, back_tracks = 0,
+         ascents = 0;
     // wall seconds in the factorisations, the solves and the downdates
     double factorise_seconds = 0.0, solve_seconds = 0.0, downdate_seconds = 0.0;
   };
@@ -285,6 +286,7 @@ namespace quasistatic {
     Segment segment;
     double t = 0.0;
     double force_tol = 0.0, regularisation = 0.0;
+    double energy = 0.0;         // the bonds' elastic energy of the state evaluate() saw
     std::vector<double> u;       // 2 per atom: displacement from the reference positions
     std::vector<double> base;    // 2 per bond: its vector at the reference positions
     std::vector<double> nx, ny, len, tension, axial;
@@ -359,6 +361,7 @@ namespace quasistatic {
             s.laws[type].spring ? s.laws[type].rest_length_at(segment.eps((int) type, t)) : 0.0;
       double *f = residual.data();
       const double *uu = u.data();
+      double stored = 0.0;
       for (std::size_t k = 0; k < nb; ++k) {
         const Packed &p = packed[k];
         const int ia = s.a[k], ib = s.b[k];
@@ -381,12 +384,14 @@ namespace quasistatic {
           axial[k] = active[k] ? p.kc : 0.0;
         }
         tension[k] = tk;
+        if (axial[k] > 0.0) stored += 0.5 * tk * tk / axial[k];
         const double fx = tk * nx[k], fy = tk * ny[k];
         if (p.dof[0] >= 0) f[p.dof[0]] += fx;
         if (p.dof[1] >= 0) f[p.dof[1]] += fy;
         if (p.dof[2] >= 0) f[p.dof[2]] -= fx;
         if (p.dof[3] >= 0) f[p.dof[3]] -= fy;
       }
+      energy = stored;
     }
 
     static void add(std::vector<double> &v, int dof, double value)
@@ -520,16 +525,19 @@ namespace quasistatic {
         if (size <= force_tol) return;
         if (settle != Settle::full) previous_tension = tension;
         solve(residual, dq);
+        const double energy_before = energy;
         move(dq);
         ++count.newton;
         evaluate();
         const double previous = size;
         size = residual_norm();
+        if (size > previous && climbed(energy_before)) size = back_track(energy_before);
         if (size > tol.contraction * previous)
           have_factor = false;
         else if (settle != Settle::full && largest(dq) <= settled_step && decided(settle))
           return;
       }
+      if (size <= force_tol) return;    // the last iteration's
       throw std::runtime_error("no equilibrium at step " + number(at) + " after " +
                                std::to_string(tol.max_newton) +
                                " Newton iterations (residual force " + number(size) + ")");
@@ -545,6 +553,43 @@ namespace quasistatic {
     // more than this (in the lattice's length unit): a fragment that nothing but a contact or the
     // regularisation holds answers a residual with a large step, and must not be left with one
     static constexpr double settled_step = 1e-8;
+
+    // A step that raised both the residual and the energy (the state's: the loading moves no
+    // force, so the residual is minus the energy's gradient) is halved until the energy falls
+    // below where it started: Newton's step is a descent direction of the energy where the
+    // factor is positive definite, and near a contact that it carried the state through, the full
+    // step overshoots (a fibre that nothing holds but the contact chattered on and off it). Where
+    // no halving helps, the step climbs: the exact Hessian has a negative curvature there (a
+    // fibre that compressed contacts hold across, 800 x 20 at F0_i 0.15): the step is undone and
+    // the factor made anew from the Hessian with the geometric stiffness of springs in tension
+    // only, positive definite by construction
+    // the energy rose by more than its round-off (a sum over every bond: near equilibrium its
+    // changes drown in it, and a step there must not be judged by them)
+    bool climbed(double energy_before) const
+    {
+      return energy - energy_before > 1e-10 * std::fabs(energy_before);
+    }
+
+    double back_track(double energy_before)
+    {
+      ++count.back_tracks;
+      // a step that must be halved 16 times to stop climbing points uphill
+      for (int halving = 0; halving < 16; ++halving) {
+        for (double &x : dq) x *= -0.5;
+        move(dq);    // back by half of what was taken
+        for (double &x : dq) x = -x;
+        evaluate();
+        if (!climbed(energy_before)) return residual_norm();
+      }
+      for (double &x : dq) x = -x;
+      move(dq);
+      for (double &x : dq) x = 0.0;
+      evaluate();
+      exact_hessian = false;
+      have_factor = false;
+      ++count.ascents;
+      return residual_norm();
+    }
 
     // Whether the state's decision is certain although it is not settled to the full tolerance:
     // with the residual contracting at least fourfold per step, what is still to come of a
@@ -708,6 +753,46 @@ namespace quasistatic {
       return false;
     }
 
+    // The crossing by the chord of the bracket's ends once the tangent's prediction missed the
+    // load band twice: the Illinois rule (the end kept twice in a row has its excess halved)
+    // converges superlinearly where the tangent of a kept, stale factor swings the prediction
+    // from one end to the other (seen at 100 x 10, m 2, F0_i 0.1: 200 tries inside 4e-6 steps)
+    class Chord {
+     public:
+      explicit Chord(double low_excess) : low_excess(low_excess) {}
+      void new_low(double excess)
+      {
+        low_excess = excess;
+        if (kept == +1) high_excess *= 0.5;
+        kept = +1;
+        ++missed;
+      }
+      void new_high(double excess)
+      {
+        high_excess = excess;
+        have_high = true;
+        if (kept == -1) low_excess *= 0.5;
+        kept = -1;
+        ++missed;
+      }
+      void forget_high()
+      {
+        have_high = false;
+        kept = 0;
+        missed = 0;
+      }
+      double or_tangent(double low, double high, double tangent) const
+      {
+        if (!have_high || missed < 2 || !(high_excess > low_excess)) return tangent;
+        return low + (high - low) * (-low_excess) / (high_excess - low_excess);
+      }
+
+     private:
+      double low_excess, high_excess = 0.0;
+      bool have_high = false;
+      int kept = 0, missed = 0;
+    };
+
     // From an equilibrium with every spring below its threshold, raise t to the first value where
     // one reaches it (within the load tolerance), or to `stop`; a contact that starts or stops
     // pushing within the step halves it until the switch is bracketed to round-off
@@ -718,6 +803,7 @@ namespace quasistatic {
       std::vector<char> low_active = active, high_active;
       bool have_high_active = false;
       const double closed = 1e-12 * std::max(std::fabs(stop), 1.0);
+      Chord chord(largest_load() - 1.0);
       double target = first_crossing(stop);
       for (int attempt = 0; attempt < tol.max_search; ++attempt) {
         if (bracketed && high - low <= closed)
@@ -736,18 +822,25 @@ namespace quasistatic {
           bracketed = true;
           have_high_active = switched && peak <= 1.0 + tol.load;
           if (have_high_active) high_active = active;
-          target = switched ? 0.5 * (low + high) : first_crossing(high);
+          if (switched)
+            chord.forget_high();
+          else
+            chord.new_high(peak - 1.0);
+          target = switched ? 0.5 * (low + high)
+                            : chord.or_tangent(low, high, first_crossing(high));
         } else if (peak >= 1.0 - tol.load || target == stop) {
           return;
         } else {
           low = target;
           low_active = active;
+          chord.new_low(peak - 1.0);
           if (have_high_active && low_active == high_active) {
             high = stop;
             bracketed = false;
             have_high_active = false;
+            chord.forget_high();
           }
-          target = first_crossing(high);
+          target = chord.or_tangent(low, high, first_crossing(high));
         }
       }
       throw std::runtime_error("the strain search from step " + number(low) + " did not converge");

@@ -276,14 +276,16 @@ void Quasistatic::cleanup()
   }
   if (solver && comm->me == 0) {
     const auto &c = solver->counters();
-    utils::logmesg(lmp,
-                   "Quasi-static: {} breaks in {} avalanches; {} factorisations ({:.3g} s), {} "
-                   "downdates ({:.3g} s), {} solves ({:.3g} s), {} Newton iterations, {} strain "
-                   "tries; {} unknowns, {:.0f} factor entries, {:.3g} MB; {:.3g} s in the solver\n",
-                   solver->breaks().size(), solver->avalanches(), c.factorisations,
-                   c.factorise_seconds, c.downdates, c.downdate_seconds, c.solves, c.solve_seconds,
-                   c.newton, c.tries, solver->scene().ndof, factor->factor_entries(),
-                   factor->memory_bytes() / 1e6, seconds);
+    utils::logmesg(
+        lmp,
+        "Quasi-static: {} breaks in {} avalanches; {} factorisations ({:.3g} s), {} "
+        "downdates ({:.3g} s), {} solves ({:.3g} s), {} Newton iterations, {} strain "
+        "tries; {} unknowns, {:.0f} factor entries, {:.3g} MB; {:.3g} s in the solver; {} "
+        "Newton steps backtracked ({} climbing: refactorised positive definite)\n",
+        solver->breaks().size(), solver->avalanches(), c.factorisations, c.factorise_seconds,
+        c.downdates, c.downdate_seconds, c.solves, c.solve_seconds, c.newton, c.tries,
+        solver->scene().ndof, factor->factor_entries(), factor->memory_bytes() / 1e6, seconds,
+        c.back_tracks, c.ascents);
   }
 }
 

@@ -111,6 +111,18 @@ def test_every_written_state_is_in_equilibrium_below_every_threshold(small):
     check(broken[-1] == len(read_breaks(small / "breaks.pyrolysis")), "every break recorded")
 
 
+# Scenes where the solver failed before 24 Dec 2026 (100 x 10, m 2, F0_i 0.1): seed 13's Newton
+# diverged (a fibre held across by nothing but a geometric stiffness near zero was thrown through
+# its neighbours: "no equilibrium ... residual force 16397"), seed 8's strain search swung from
+# one end of its bracket to the other for 200 tries ("did not converge"). Both now run to the end
+# and every state they wrote is in equilibrium below every threshold.
+@pytest.mark.parametrize("seed", [13, 8])
+def test_hard_scenes_reach_the_end_in_equilibrium(tmp_path, seed):
+    run_deck(tmp_path, nx=100, ny=10, m=2, F0i=0.1, seed=seed, dumps="no")
+    for restart in sorted(tmp_path.glob("pyrolysis.*.restart")):
+        check_equilibrium(tmp_path, restart)
+
+
 def test_the_tension_scene_in_the_limit_is_in_equilibrium(tmp_path):
     run_deck(tmp_path, nx=30, ny=6, steps=2000, loading="tension")
     log = (tmp_path / "log.lammps").read_text()
