@@ -2,11 +2,13 @@
 limit (examples/limit/run.sh): per ensemble the mean and standard error over its seeds of the
 matrix springs broken, N_seg t/l at saturation (its mean over eps/eps_c >= 4), the load's
 saturation strain (the first eps/eps_c where the ply's load is at most 10 % of the undamaged
-ply's), the load at 2 eps_c, and the closed, open and total porosity at the end; and per seed the
-difference limit - dynamics. Writes results.json next to this script.
+ply's), the load at 2 eps_c, the closed, open and total porosity at the end, and the delamination
+onset (the first eps/eps_c with a delamination, column delaminations; nan where none forms); and
+per seed the difference limit - dynamics. Writes results.json next to this script, or FILE.
 
-Usage: /usr/bin/python3 analyse.py DYNAMICS_ENSEMBLE LIMIT_ENSEMBLE
+Usage: /usr/bin/python3 analyse.py DYNAMICS_ENSEMBLE LIMIT_ENSEMBLE [--json FILE]
 """
+import argparse
 import json
 import pathlib
 import sys
@@ -25,12 +27,14 @@ def headline(table):
     saturated = x >= 4.0
     below = np.flatnonzero(load <= 0.1)
     near2 = int(np.argmin(np.abs(x - 2.0)))
+    delaminated = np.flatnonzero(np.asarray(table["delaminations"]) >= 1)
     return {"matrix_broken": table["matrix_broken"][-1],
             "Nseg_t/l at saturation": float(np.mean(np.asarray(table["Nseg_t/l"])[saturated])),
             "saturation strain (load <= 0.1)": float(x[below[0]]) if len(below) else float("nan"),
             "load at 2 eps_c": float(load[near2]),
             "closed porosity (%)": 100 * table["closed"][-1], "open porosity (%)": 100 * table["open"][-1],
-            "total porosity (%)": 100 * table["porosity"][-1]}
+            "total porosity (%)": 100 * table["porosity"][-1],
+            "delamination onset (eps/eps_c)": float(x[delaminated[0]]) if len(delaminated) else float("nan")}
 
 
 def ensemble(folder):
@@ -40,7 +44,10 @@ def ensemble(folder):
     end = max((record["Step"][-1] for record in records.values() if record.get("Step")), default=None)
     out = {}
     for seed, record in sorted(records.items()):
-        if record.get("Step") and record["Step"][-1] == end:
+        # a sample whose run failed is no finished one, even where every sample failed
+        if (pathlib.Path(folder) / f"seed-{seed}" / "failed").exists():
+            print(f"{folder}: seed {seed} left out (its run failed)", file=sys.stderr)
+        elif record.get("Step") and record["Step"][-1] == end:
             out[seed] = headline(record)
         else:
             print(f"{folder}: seed {seed} left out (unfinished)", file=sys.stderr)
@@ -53,7 +60,12 @@ def stats(values):
 
 
 def main():
-    dynamics, limit = ensemble(sys.argv[1]), ensemble(sys.argv[2])
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("dynamics")
+    parser.add_argument("limit")
+    parser.add_argument("--json", type=pathlib.Path, default=HERE / "results.json")
+    args = parser.parse_args()
+    dynamics, limit = ensemble(args.dynamics), ensemble(args.limit)
     seeds = sorted(set(dynamics) & set(limit))
     if not seeds:
         sys.exit("analyse.py: no seed finished in both ensembles")
@@ -67,7 +79,7 @@ def main():
         diff = stats([limit[s][key] - dynamics[s][key] for s in seeds])
         result["rows"][key] = {"dynamics": d, "limit": q, "difference": diff}
         print(f"| {key} | {d[0]:.4g} ± {d[1]:.2g} | {q[0]:.4g} ± {q[1]:.2g} | {diff[0]:+.3g} ± {diff[1]:.2g} |")
-    (HERE / "results.json").write_text(json.dumps(result, indent=1))
+    args.json.write_text(json.dumps(result, indent=1))
 
 
 if __name__ == "__main__":

@@ -109,7 +109,8 @@ def test_other_settings_are_refused_and_errors_reported(lmp, tmp_path, capsys):
                     + ["--var", "dt=abc"]) == 1
     error = capsys.readouterr().err
     log = tmp_path / "bad" / "seed-1" / "log.lammps"
-    assert error.startswith("seed 1: failed: exit code 1: ERROR: ") and "abc" in error
+    # the deck checks its variables first: LAMMPS names the one that is no number
+    assert error.startswith("seed 1: failed: exit code 1: ERROR: ") and "Variable dt" in error
     assert error.rstrip().endswith(f"(log: {log})")
 
 

@@ -12,7 +12,7 @@ from pyrocrack.analysis import curves
 from pyrocrack.runs import ensemble
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
-SMALL = ["--var", "ny=8", "--var", "steps=1000", "--var", "out=100"]
+SMALL = ["--var", "steps=1000", "--var", "out=100"]
 
 
 @pytest.fixture
@@ -29,9 +29,9 @@ def examples(tmp_path):
     ("thickness", ["ny10", "ny20", "ny30", "ny40"]),
 ])
 def test_reduced_study_runs_and_draws_its_figures(build, examples, study, folders):
-    env = dict(os.environ, PYROCRACK_BIN=str(build / "bin"), NX="30", SEEDS="1-2")
-    extra = SMALL if study == "disorder" else SMALL[2:]
-    subprocess.run(["sh", str(examples / study / "run.sh"), *extra], env=env, check=True,
+    # the disorder study fixes ny itself (NY, default 20): a --var ny would be given twice
+    env = dict(os.environ, PYROCRACK_BIN=str(build / "bin"), NX="30", NY="8", SEEDS="1-2")
+    subprocess.run(["sh", str(examples / study / "run.sh"), *SMALL], env=env, check=True,
                    stdout=subprocess.DEVNULL)
     for folder in folders:
         for seed in (1, 2):

@@ -135,6 +135,7 @@ def test_the_tension_scene_in_the_limit_is_in_equilibrium(tmp_path):
 
 def test_a_resumed_run_ends_where_the_continuous_one_does(tmp_path, small):
     shutil.copy(small / "pyrolysis.2000.restart", tmp_path)
+    shutil.copy(small / "pyrolysis.scene", tmp_path)    # the scene's variables go with it
     shutil.copy(small / "breaks.pyrolysis", tmp_path)    # as an interrupted run left it, and more
     run_deck(tmp_path, nx=30, ny=6, steps=4000, resume="pyrolysis.2000.restart")
     continuous, resumed = read_breaks(small / "breaks.pyrolysis"), read_breaks(tmp_path / "breaks.pyrolysis")

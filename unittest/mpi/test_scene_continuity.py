@@ -56,6 +56,8 @@ def continuous_and_resumed(nprocs, root):
     resumed = root / f"resumed-np{nprocs}"
     resumed.mkdir(parents=True, exist_ok=True)
     (resumed / "pyrolysis.1000.restart").write_bytes((whole / "pyrolysis.1000.restart").read_bytes())
+    # the scene's variables go with the restart file (the deck reads them on a resume)
+    (resumed / "pyrolysis.scene").write_bytes((whole / "pyrolysis.scene").read_bytes())
     harness.run_lmp(DECK, nprocs, resumed, {**SCENE, "resume": "pyrolysis.1000.restart"})
     # from the first step after the split: the row of step N itself is the resumed run's setup,
     # whose energy is evaluated anew (fix gear's is that of the predicted positions mid-step)

@@ -65,6 +65,8 @@ def test_tension_scene():
     resumed = root / "resumed-np1"
     resumed.mkdir(parents=True, exist_ok=True)
     (resumed / "pyrolysis.1000.restart").write_bytes((whole / "pyrolysis.1000.restart").read_bytes())
+    # the scene's variables go with the restart file (the deck reads them on a resume)
+    (resumed / "pyrolysis.scene").write_bytes((whole / "pyrolysis.scene").read_bytes())
     harness.run_lmp(DECK, 1, resumed, {**SCENE, "resume": "pyrolysis.1000.restart"})
     check(rows_from(table, 1001) == rows_from(thermo(resumed), 1001),
           "1 rank: run 2N == run N + restart + run N, bitwise")

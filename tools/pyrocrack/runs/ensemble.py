@@ -133,6 +133,10 @@ def deck_code(text):
     """The deck's lines as LAMMPS reads them: comments (from a # outside quotes) and blank lines
     left out, runs of blanks outside quotes made one, so that a comment does not change it."""
     lines = []
+    # a triple-quoted string spans lines and is one word of its command (LAMMPS's rule): join it
+    # to its command's line, so that its lines are not read as commands of their own
+    text = re.sub(r'"""(.*?)"""', lambda m: '"""' + m.group(1).replace("\n", "\\n") + '"""', text,
+                  flags=re.S)
     for line in text.splitlines():
         kept, quote, blank = [], None, False
         for char in line:
@@ -161,7 +165,7 @@ def deck_defaults(text):
     for line in deck_code(text):
         words = line.split()
         if len(words) >= 3 and words[0] == "variable" and words[2] == "index":
-            found[words[1]] = words[3] if len(words) > 3 else None
+            found.setdefault(words[1], words[3] if len(words) > 3 else None)
     return found
 
 
