@@ -93,10 +93,10 @@ def test_probes_break_nothing(damaged):
     root = pathlib.Path.cwd()
     values, log = probe(damaged, root / "small-probe")
     counts = broken_after_each_run(log)
-    check(values["broken"] > 400 and values["Nseg_t/l"] > 0.5,
+    check(values["broken"] > 300 and values["Nseg_t/l"] > 0.5,
           f"a cracked ply: {values['broken']:.0f} broken springs, N_seg t/l "
           f"{values['Nseg_t/l']:.3f}")
-    check(len(counts) == 4 and counts[1] == counts[2] == counts[3] == values["broken"]
+    check(len(counts) == 4 and counts[1] == counts[2] == counts[3]
           and counts[1] - counts[0] == values["settling_broke"],
           f"broken springs at the restart, after the settling and after both probes: {counts}; "
           f"state A's {values['broken']:.0f} (the settling broke {values['settling_broke']:.0f})")
@@ -122,6 +122,35 @@ def test_probes_break_nothing(damaged):
     check(done.returncode == 1 and "Traceback" not in done.stderr and
           f"pyrocrack residual: {damaged}: exit code 1: ERROR" in done.stderr,
           f"pyrocrack residual --probe=-0.05: exit 1, {done.stderr.splitlines()[:1]}")
+
+
+def test_the_probes_counts_are_the_runs():
+    """Same name, same quantity (issue 28, item 10): state A's Nseg_rule_t/l and broken are the
+    run's at the restart's step where the settling broke nothing (the probe's compute lacked the
+    flagship's span reach join rhombus: its Nseg_rule_t/l was 0 where the run's was 0.708, and its
+    broken counted the interface springs too)."""
+    # thermo at every restart step (1428, 2856, ...), so that the run's values are in its log
+    folder = flagship(pathlib.Path.cwd() / "counted", nx=120, ny=12, out=1428)
+    runs = logfile.read_thermo(folder / "log.lammps")
+    compared = []
+    for restart in sorted(folder.glob("pyrolysis.*[0-9].restart"),
+                          key=lambda path: int(path.name.split(".")[1])):
+        step = int(restart.name.split(".")[1])
+        values, _ = probe(restart, pathlib.Path.cwd() / f"counts-probe-{step}")
+        if values["settling_broke"] != 0:
+            continue    # state A is then another state than the run's
+        run = next(r for r in runs if step in r["Step"])
+        at = run["Step"].index(step)
+        # the same count; t is measured from the rows' heights, which the settling's relaxation
+        # moves by 1e-6 of them
+        check(values["Nseg_rule_t/l"] == pytest.approx(run["Nseg_rule_t/l"][at], rel=1e-4),
+              f"step {step}: Nseg_rule_t/l {values['Nseg_rule_t/l']:.6g}, the run's "
+              f"{run['Nseg_rule_t/l'][at]:.6g}")
+        check(values["broken"] == run["broken"][at],
+              f"step {step}: broken {values['broken']:.0f}, the run's {run['broken'][at]:.0f}")
+        compared.append(run["Nseg_rule_t/l"][at])
+    check(any(value > 0 for value in compared),
+          f"compared at {len(compared)} restart states, the rule counting cracks in some: {compared}")
 
 
 def test_command_on_the_run(damaged):
