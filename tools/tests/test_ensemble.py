@@ -360,6 +360,77 @@ def test_a_failed_sample_is_retried_with_other_settings(tmp_path, capsys):
     assert json.loads((folder / "sample.json").read_text())["variables"]["m"] == "2"
     assert "ERROR: Illegal fix gear" in (folder / "log.failed.lammps").read_text()
     assert sample.status(folder) == ("finished", "")
-    assert sorted(p.name for p in folder.iterdir()) == [
+    assert sorted(p.name for p in folder.iterdir() if p.name != sample.LOCK) == [
         "dump.atoms", "finished", "log.failed.lammps", "log.lammps", "out.1000.restart",
         "out.500.restart", "sample.json"]
+
+
+# --- stopping and sharing a sample (issue 28, item 4) -----------------------------------------
+
+def test_sigterm_stops_the_runner_and_its_lammps(tmp_path, capsys):
+    """SIGTERM to the runner printed nothing and left lmp running, writing the sample."""
+    import os
+    import signal
+    import threading
+
+    started = []
+
+    def slow_lammps(cmd, cwd, env, stdout, stderr):
+        process = subprocess.Popen(["sleep", "60"], stdout=stdout, stderr=stderr)
+        started.append(process)
+        threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGTERM)).start()
+        return process
+
+    with pytest.raises(SystemExit) as stop:
+        run(tmp_path, [1, 2], slow_lammps)
+    assert stop.value.code == 128 + signal.SIGTERM
+    assert len(started) == 1 and started[0].poll() is not None, "LAMMPS was left running"
+    assert "pyrocrack ensemble: stopped by SIGTERM: seed 1 interrupted (rerun the command to " \
+           "resume it)" in capsys.readouterr().err
+    assert signal.getsignal(signal.SIGTERM) is signal.SIG_DFL    # the handler is gone again
+    assert not (tmp_path / "runs" / "seed-1" / "finished").exists()
+
+
+def test_a_lammps_killed_by_a_signal_says_so(tmp_path, capsys):
+    def killed(cmd, cwd, env, stdout, stderr):
+        (cwd / cmd[cmd.index("-log") + 1]).write_text(thermo_log(range(0, 301, 100)))
+        return Process(-9, 0)
+
+    assert run(tmp_path, [1], killed) == {1: "failed"}
+    err = capsys.readouterr().err
+    assert err.startswith("seed 1: failed: killed by signal 9 (SIGKILL): "), err
+
+
+def test_a_second_runner_is_refused_while_the_first_writes(tmp_path, capsys):
+    folder = tmp_path / "runs" / "seed-1"
+    folder.mkdir(parents=True)
+    with sample.Lock(folder):    # the first runner
+        assert run(tmp_path, [1], FakeLammps()) == {1: "refused"}
+    err = capsys.readouterr().err
+    assert err.startswith("seed 1: refused: another runner (pid ") and str(folder) in err
+    assert run(tmp_path, [1], FakeLammps()) == {1: "ran"}    # the lock went with its holder
+
+
+def profile_text(steps, header=True, cut=False):
+    lines = ["# Time-averaged data for fix profile", "# TimeStep Number-of-rows",
+             "# Row c_cracks[1]"] if header else []
+    for step in steps:
+        lines += [f"{step} 2", f"1 {step}.5", f"2 {step}.25"]
+    if cut:
+        lines += ["9999 2", "1 0.5"]    # a block a kill cut off
+    return "\n".join(lines) + "\n"
+
+
+def test_a_resume_after_a_kill_leaves_every_profile_step_once(tmp_path):
+    """kill -9 of lmp and a resume left profile.pyrolysis with ...120000, 120000, 160000, 200000,
+    240000, 200000...: the killed run had written past its last restart file."""
+    folder = tmp_path / "seed-1"
+    folder.mkdir()
+    profile = folder / "profile.pyrolysis"
+    profile.write_text(profile_text(range(0, 701, 100), cut=True))    # killed after 700
+    sample.prepare_resume(folder, 500)                                # its last restart: 500
+    with open(profile, "a") as handle:                                # the resume appends
+        handle.write(profile_text(range(500, 1001, 100)))
+    _, blocks = sample.ave_time_blocks(profile)
+    steps = [step for step, _ in blocks]
+    assert steps == list(range(0, 1001, 100)), steps

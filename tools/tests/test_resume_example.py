@@ -61,7 +61,7 @@ def test_killed_sample_resumes_to_the_uninterrupted_record(lmp, tmp_path):
                                           popen=popen)
             break
         except ensemble.SampleError as error:
-            assert "exit code -9" in str(error)
+            assert "killed by signal 9 (SIGKILL)" in str(error)
             kills += 1
     killed = tmp_path / "killed" / "seed-7"
     assert kills >= 4 and outcome == "resumed", (kills, commands)
@@ -81,6 +81,12 @@ def test_killed_sample_resumes_to_the_uninterrupted_record(lmp, tmp_path):
         assert [s for s, _, _ in dump.split(killed / name)] == list(range(0, 2001, 200))
         assert (killed / name).read_bytes() == (full / name).read_bytes(), name
     assert not list(killed.glob("*.part")) and not list(killed.glob("*.tmp"))
+    # the profile: every step once and in order, the blocks those of the uninterrupted run
+    # (issue 28, item 4: after kill -9 and a resume it repeated and reordered steps)
+    killed_blocks = sample.ave_time_blocks(killed / "profile.pyrolysis")[1]
+    full_blocks = sample.ave_time_blocks(full / "profile.pyrolysis")[1]
+    assert [step for step, _ in killed_blocks] == list(range(0, 2001, 200))
+    assert killed_blocks == full_blocks
 
 
 def test_other_settings_are_refused_and_errors_reported(lmp, tmp_path, capsys):

@@ -16,6 +16,7 @@ import os
 import pathlib
 import re
 import shlex
+import signal
 import subprocess
 import sys
 import tempfile
@@ -256,7 +257,7 @@ def check_record(folder, record, adopt, retry=False):
         hint = (" It failed: --retry starts it afresh with these settings." if failed else "")
         raise SampleError("refused", f"made with other settings: {'; '.join(found)}. "
                           f"Delete {folder} to rerun it, or use another --out.{hint}")
-    if any(folder.iterdir()) and not adopt:
+    if any(p.name != sample.LOCK for p in folder.iterdir()) and not adopt:
         raise SampleError("refused", f"{folder} holds files but no {sample.RECORD} (made by "
                           "in.partition or an older pyrocrack?); --adopt takes it as made by "
                           "these settings")
@@ -324,6 +325,17 @@ def run_lammps(cmd, folder, log, progress, popen):
     return code, lines[-1] if lines else ""
 
 
+def exit_status(code):
+    """'exit code 1', or for a process a signal ended (Popen's negative code) 'killed by signal 9
+    (SIGKILL)'."""
+    if code >= 0:
+        return f"exit code {code}"
+    try:
+        return f"killed by signal {-code} ({signal.Signals(-code).name})"
+    except ValueError:
+        return f"killed by signal {-code}"
+
+
 def run_sample(lmp, deck, seed, out, variables=None, nprocs=1, version=None,
                popen=subprocess.Popen, progress=lambda row: None, adopt=False, retry=False):
     """Run, resume or skip one sample; returns 'skipped', 'resumed' or 'ran'.
@@ -332,6 +344,16 @@ def run_sample(lmp, deck, seed, out, variables=None, nprocs=1, version=None,
     variables = variables or {}
     folder = pathlib.Path(out) / f"seed-{seed}"
     folder.mkdir(parents=True, exist_ok=True)
+    try:
+        with sample.Lock(folder):
+            return _run_locked_sample(lmp, deck, seed, folder, variables, nprocs, version, popen,
+                                      progress, adopt, retry)
+    except sample.Busy as busy:
+        raise SampleError("refused", str(busy)) from None
+
+
+def _run_locked_sample(lmp, deck, seed, folder, variables, nprocs, version, popen, progress,
+                       adopt, retry):
     record = record_of(deck, seed, variables, version or lammps_version(lmp))
     made = check_record(folder, record, adopt, retry)
     variables = {k: v for k, v in made.get("variables", {}).items() if k != "seed"}
@@ -350,7 +372,7 @@ def run_sample(lmp, deck, seed, out, variables=None, nprocs=1, version=None,
     code, stderr = run_lammps(cmd, folder, log, progress, popen)
     if code != 0:
         reason = sample.error_line(folder / log) or stderr or "no ERROR line in the log"
-        why = f"exit code {code}: {reason} (log: {folder / log})"
+        why = f"{exit_status(code)}: {reason} (log: {folder / log})"
         (folder / sample.FAILED).write_text(why + "\n")
         raise SampleError("failed", why)
     sample.join_dumps(folder)
@@ -388,6 +410,45 @@ def check_variables(deck, variables):
                          f"{' '.join(sorted(known)) or 'none'}); LAMMPS would ignore it")
 
 
+class Stopped(BaseException):
+    """SIGTERM or SIGHUP reached the runner: like Ctrl-C, it stops the running LAMMPS (the sample
+    stays resumable) and the runner ends."""
+
+    def __init__(self, signum):
+        super().__init__(signum)
+        self.signum = signum
+
+
+class stopped_by_signals:
+    """While the runner runs, SIGTERM and SIGHUP raise Stopped (Python's default for them ends
+    the runner at once and leaves its LAMMPS running, writing the sample); on the way out it says
+    which sample was interrupted and ends with 128 + the signal's number, as a shell would."""
+
+    SIGNALS = (signal.SIGTERM, signal.SIGHUP)
+
+    def __enter__(self):
+        self.seed = None
+        self.previous = {}
+        for number in self.SIGNALS:
+            self.previous[number] = signal.signal(number, self._raise)
+        return self
+
+    @staticmethod
+    def _raise(number, frame):
+        raise Stopped(number)
+
+    def __exit__(self, kind, error, trace):
+        for number, handler in self.previous.items():
+            signal.signal(number, handler)
+        if isinstance(error, Stopped):
+            name = signal.Signals(error.signum).name
+            where = f"seed {self.seed} interrupted (rerun the command to resume it)" \
+                if self.seed is not None else "nothing was running"
+            print(f"pyrocrack ensemble: stopped by {name}: {where}", file=sys.stderr, flush=True)
+            raise SystemExit(128 + error.signum)
+        return False
+
+
 def run_ensemble(lmp, deck, seeds, out, variables=None, nprocs=1, popen=subprocess.Popen,
                  adopt=False, bar_file=None, retry=False):
     """Run every seed; returns {seed: 'ran', 'resumed', 'skipped', 'refused' or 'failed'}.
@@ -404,8 +465,9 @@ def run_ensemble(lmp, deck, seeds, out, variables=None, nprocs=1, popen=subproce
     version = lammps_version(lmp)
     outcome = {}
     with tqdm(seeds, unit="sample", file=bar_file or sys.stderr, disable=None,
-              dynamic_ncols=True) as bar:
+              dynamic_ncols=True) as bar, stopped_by_signals() as stop:
         for seed in bar:
+            stop.seed = seed
             def progress(row):
                 if row:
                     strain = f", eps/eps_c {row['eps/eps_c']:.3g}" if "eps/eps_c" in row else ""

@@ -8,9 +8,13 @@
     <dump>, <dump>.part      a text dump; while a resume runs, the snapshots up to its restart
                              step are in <dump>.part, joined into <dump> when it ends
     <name>.<R>.restart       the deck's restart files
+    profile.*                a fix ave/time file the deck appends to; cut back to the steps
+                             before a resume's restart step, which the resume writes again
+    .lock                    held (flock) by the runner that writes the sample
 
 The logs stay apart (they hold more than thermo); read_record() joins their thermo tables.
 """
+import fcntl
 import os
 import pathlib
 import re
@@ -24,6 +28,7 @@ FINISHED = "finished"
 FAILED = "failed"
 FIRST_LOG = "log.lammps"
 PART = ".part"
+LOCK = ".lock"
 
 
 def resumed_log(step):
@@ -155,11 +160,94 @@ def _write(path, snapshots):
 
 def prepare_resume(folder, step):
     """Before a resume from `step`: delete the later restart files (the resume writes them
-    again; a kill may have cut them off) and keep the dumps' snapshots up to it."""
+    again; a kill may have cut them off), keep the dumps' snapshots up to it and the profiles'
+    blocks before it."""
     for later, path in restarts(folder):
         if later > step:
             path.unlink()
     keep_dumps(folder, step)
+    keep_profiles(folder, step)
+
+
+def _is_ave_time(path):
+    with open(path, "rb") as handle:
+        return handle.read(27) == b"# Time-averaged data for fi"
+
+
+def profile_files(folder):
+    """The fix ave/time files of the folder (found by their first line)."""
+    return [path for path in sorted(pathlib.Path(folder).glob("profile.*"))
+            if path.is_file() and not path.name.endswith(".tmp") and _is_ave_time(path)]
+
+
+def ave_time_blocks(path):
+    """(header lines, [(step, lines of the block)]) of a fix ave/time vector file; a block cut
+    off by a kill (fewer rows than its count) is left out, and so is everything after it."""
+    header, blocks = [], []
+    lines = read_lines(path)
+    k = 0
+    while k < len(lines) and lines[k].startswith("#"):
+        header.append(lines[k])
+        k += 1
+    while k < len(lines):
+        if lines[k].startswith("#") or not lines[k].strip():    # a resume's header again
+            k += 1
+            continue
+        words = lines[k].split()
+        try:
+            step, rows = int(words[0]), int(words[1])
+        except (IndexError, ValueError):
+            break
+        if k + 1 + rows > len(lines):
+            break
+        blocks.append((step, lines[k:k + 1 + rows]))
+        k += 1 + rows
+    return header, blocks
+
+
+def keep_profiles(folder, step):
+    """Cut each profile back to its blocks before `step` (the resume writes `step` and what
+    follows again; a killed run may have written past its last restart file), so that the joined
+    file holds every step once and in order."""
+    for path in profile_files(folder):
+        header, blocks = ave_time_blocks(path)
+        temporary = path.with_name(path.name + ".tmp")
+        kept = [line for block_step, block in blocks if block_step < step for line in block]
+        temporary.write_text("".join(line + "\n" for line in header + kept))
+        os.replace(temporary, path)
+
+
+class Busy(Exception):
+    """Another runner holds the sample."""
+
+
+class Lock:
+    """The sample's .lock, held with flock while a runner writes it: a second runner on the same
+    sample is refused instead of writing it too (the lock goes with the process, also when it
+    is killed)."""
+
+    def __init__(self, folder):
+        self.path = pathlib.Path(folder) / LOCK
+
+    def __enter__(self):
+        self.handle = open(self.path, "a+")
+        try:
+            fcntl.flock(self.handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            self.handle.seek(0)
+            holder = self.handle.read().strip() or "unknown"
+            self.handle.close()
+            raise Busy(f"another runner (pid {holder}) is writing {self.path.parent}") from None
+        self.handle.seek(0)
+        self.handle.truncate()
+        self.handle.write(f"{os.getpid()}\n")
+        self.handle.flush()
+        return self
+
+    def __exit__(self, *exception):
+        fcntl.flock(self.handle, fcntl.LOCK_UN)
+        self.handle.close()
+        return False
 
 
 def keep_dumps(folder, step):
