@@ -2,8 +2,10 @@
 are derived by hand (a chain and a one-row ply between bars, a fibre bundle with load sharing),
 against the energy's derivatives, an independent minimiser and a brute-force strain grid, and with
 the real LAMMPS against the damped dynamics of the deck (docs/quasistatic.md)."""
+import io
 import math
 import pathlib
+import re
 import subprocess
 
 import numpy as np
@@ -486,3 +488,24 @@ def test_another_decks_type_numbers_are_options(tmp_path, capsys):
     capsys.readouterr()
     assert cli.main(["quasistatic", str(other), "--atom-types", "1", "1", "2", "3", "4"]) == 1
     assert "five different atom types" in capsys.readouterr().err
+
+
+class Terminal(io.StringIO):
+    """A stream that says it is a terminal, as tqdm asks before it draws (issue 28, item 11)."""
+
+    def isatty(self):
+        return True
+
+
+def test_long_work_shows_its_progress_on_a_terminal(tmp_path):
+    write_run(tmp_path)
+    shown = Terminal()
+    qs.run_command(tmp_path, dumps=True, report=lambda line: None, progress_file=shown)
+    assert "quasistatic" in shown.getvalue() and "stop" in shown.getvalue()
+    assert re.search(r"step 1000, \d+ breaks", shown.getvalue()), shown.getvalue()[-300:]
+    cut = Terminal()
+    cuts.analyse(tmp_path / qs.QS_ATOM_DUMP, tmp_path / qs.QS_BOND_DUMP, progress_file=cut)
+    assert "cuts: damaged" in cut.getvalue() and "cuts: undamaged" in cut.getvalue()
+    quiet = io.StringIO()    # not a terminal: a log or a pipe gets no bar
+    cuts.analyse(tmp_path / qs.QS_ATOM_DUMP, tmp_path / qs.QS_BOND_DUMP, progress_file=quiet)
+    assert quiet.getvalue() == ""

@@ -11,6 +11,8 @@ springs per row elsewhere. Divided by the same number for the lattice with every
 does not depend on the ply's thickness; a crack band is a run of positions where it is at most
 `fraction`.
 """
+import sys
+
 import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import maximum_flow
@@ -26,7 +28,7 @@ from .ply import boundary_rows, intact_matrix, ply_atoms
 MIN_PITCH = 0.05
 
 
-def holding_profile(positions, pairs, kind, xs, half_width, types=FLAGSHIP):
+def holding_profile(positions, pairs, kind, xs, half_width, types=FLAGSHIP, progress=None):
     """Least number of intact matrix springs holding the interior together across each x in xs.
     types: the deck's lattice.BondTypes."""
     ply = ply_atoms(len(positions), pairs, kind, types)
@@ -43,7 +45,7 @@ def holding_profile(positions, pairs, kind, xs, half_width, types=FLAGSHIP):
     source, sink = len(nodes), len(nodes) + 1
     big = len(springs) + 1
     profile = []
-    for x0 in xs:
+    for x0 in (progress(xs) if progress else xs):
         left, right = np.flatnonzero(x < x0 - half_width), np.flatnonzero(x > x0 + half_width)
         if not len(left) or not len(right):
             profile.append(np.nan)
@@ -74,10 +76,12 @@ def crack_bands(xs, profile, fraction):
     return bands
 
 
-def analyse(atom_dump, bond_dump, step=None, half_width=None, pitch=None, types=FLAGSHIP):
+def analyse(atom_dump, bond_dump, step=None, half_width=None, pitch=None, types=FLAGSHIP,
+            progress_file=None):
     """The timestep, the positions, the holding springs as a fraction of those of the same
     lattice with no spring broken, and the ply's thickness and length, for one snapshot.
-    types: the deck's lattice.BondTypes."""
+    types: the deck's lattice.BondTypes. A progress bar over the cuts goes to progress_file
+    (default stderr) when that is a terminal."""
     sample.check_same_run([("", atom_dump), ("", bond_dump)])
     timestep, positions, pairs, kind = dump.lattice_at(atom_dump, bond_dump, step)
     ply = ply_atoms(len(positions), pairs, kind, types)
@@ -106,7 +110,14 @@ def analyse(atom_dump, bond_dump, step=None, half_width=None, pitch=None, types=
     if not len(xs):
         raise InputError(f"no cut fits the ply (length {px.max() - px.min():.4g}) with "
                          f"--half-width {half_width:g} and --pitch {pitch:g}")
-    profile, _ = holding_profile(positions, pairs, kind, xs, half_width, types)
+    from tqdm import tqdm
+
+    def bar(what):
+        return lambda cuts: tqdm(cuts, desc=what, unit="cut", leave=False, disable=None,
+                                 file=progress_file or sys.stderr, dynamic_ncols=True)
+
+    profile, _ = holding_profile(positions, pairs, kind, xs, half_width, types,
+                                 progress=bar("cuts: damaged"))
     reference, _ = holding_profile(positions, pairs, types.intact_of(kind), xs,
-                                   half_width, types)
+                                   half_width, types, progress=bar("cuts: undamaged"))
     return timestep, xs, profile / reference, thickness, px.max() - px.min()

@@ -15,6 +15,7 @@ the bottom bar (type 2) is fixed.
 import csv
 import math
 import pathlib
+import sys
 import time
 from dataclasses import dataclass, field
 
@@ -867,11 +868,12 @@ def table_steps(schedule, log_steps, rows):
 
 def run_command(folder, out=None, atoms=None, springs=None, bonds=None, data=None, log=None,
                 eps_max=None, steps=None, rows=None, dumps=False, cracks=False, report=print,
-                atom_types=FLAGSHIP_ATOMS, bond_types=FLAGSHIP):
+                atom_types=FLAGSHIP_ATOMS, bond_types=FLAGSHIP, progress_file=None):
     """pyrocrack quasistatic: solve a run's scene, write the table, the breaks and (with dumps)
     the deck's dumps of the quasi-static states; report a summary and the comparison with the
-    run's bond dump. atom_types, bond_types: the run's (lattice.AtomTypes, BondTypes).
-    Returns the solver."""
+    run's bond dump. atom_types, bond_types: the run's (lattice.AtomTypes, BondTypes). A progress
+    bar over the stops (the breaks so far) goes to progress_file (default stderr) when that is a
+    terminal. Returns the solver."""
     folder = pathlib.Path(folder)
     out = pathlib.Path(out) if out else folder
     given = {"--atoms": (atoms, ATOM_DUMP), "--springs": (springs, SPRING_DUMP),
@@ -915,9 +917,15 @@ def run_command(folder, out=None, atoms=None, springs=None, bonds=None, data=Non
     header = TABLE_COLUMNS + (CRACK_COLUMNS if cracks else [])
     table.write(" ".join(header) + "\n")
     row_set = set(row_steps)
+    from tqdm import tqdm
+
+    bar = tqdm(total=len(stops), desc="quasistatic", unit="stop", leave=False, disable=None,
+               file=progress_file or sys.stderr, dynamic_ncols=True)
 
     def on_stop(solver):
         step = schedule.step(solver.eps)
+        bar.update(1)
+        bar.set_postfix_str(f"step {step}, {len(solver.breaks)} breaks")
         analysis = crack_analysis(solver) if cracks and (step in row_set or dumps) else None
         if step in row_set:
             counts = solver.counts()
@@ -938,6 +946,7 @@ def run_command(folder, out=None, atoms=None, springs=None, bonds=None, data=Non
     try:
         solver.run([schedule.eps(s) for s in stops], on_stop)
     finally:
+        bar.close()
         for handle in (table, atom_handle, bond_handle):
             if handle:
                 handle.close()
