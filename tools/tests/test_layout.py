@@ -4,6 +4,7 @@ imports matplotlib. Read from the modules' source with ast, so an import inside 
 counts too."""
 import ast
 import pathlib
+import re
 
 PACKAGE = pathlib.Path(__file__).resolve().parents[1] / "pyrocrack"
 
@@ -113,3 +114,26 @@ def test_the_check_sees_a_wrong_import(tmp_path):
                      "cli)",
                      "pyrocrack/curves.py:2: imports matplotlib.figure (only plot draws)",
                      "pyrocrack/io/dump.py:5: io imports pyrocrack.analysis.cuts (analysis)"]
+
+
+def expand_braces(text):
+    """`log.x-{1,2}.g++.1` -> `log.x-1.g++.1 log.x-2.g++.1` (the shell's brace expansion)."""
+    while True:
+        match = re.search(r"(\S*?)\{([^{}]*)\}(\S*)", text)
+        if not match:
+            return text
+        words = " ".join(match.group(1) + part + match.group(3) for part in match.group(2).split(","))
+        text = text[:match.start()] + words + text[match.end():]
+
+
+def test_every_example_folder_has_its_readme_naming_its_logs():
+    """issue 28, item 13: each example folder its README, with the reference logs it holds."""
+    examples = pathlib.Path(__file__).resolve().parents[2] / "examples"
+    for folder in sorted(p for p in examples.iterdir() if p.is_dir()):
+        readme = folder / "README.md"
+        assert readme.is_file(), f"{folder.name}: no README.md"
+        text = readme.read_text()
+        assert text.startswith(f"# examples/{folder.name}\n") and "**Run:**" in text, folder.name
+        named = expand_braces(text)
+        for log in sorted(folder.glob("log.*.g++.*")):
+            assert log.name in named, f"{folder.name}/README.md does not name its log {log.name}"
