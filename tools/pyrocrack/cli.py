@@ -71,6 +71,7 @@ def cmd_average(args):
     if args.png:    # first: a reader of the table that stops early (| head) must not lose it
         figure = curve_figures.plot_ensembles([result], args.x, args.y)
         figure.savefig(args.png, dpi=150)
+        print(f"wrote {args.png}", file=sys.stderr)    # stdout is the table
     if tables.unfinished:    # the table itself says so: its first line
         print("# with unfinished samples: " + ", ".join(f"{n} ({why})"
                                                        for n, why in tables.unfinished))
@@ -92,6 +93,13 @@ def cmd_curves(args):
     labels = args.label or [pathlib.Path(f).name for f in args.ensembles]
     if len(labels) != len(args.ensembles):
         raise InputError(f"{len(labels)} --label for {len(args.ensembles)} ensemble folders")
+    folders = [pathlib.Path(f).resolve() for f in args.ensembles]
+    twice = sorted({str(f) for f in args.ensembles if folders.count(pathlib.Path(f).resolve()) > 1})
+    if twice:    # two identical curves under identical legend entries
+        raise InputError(f"ensemble folder given twice: {', '.join(twice)}")
+    if len(set(labels)) < len(labels):
+        same = sorted({label for label in labels if labels.count(label) > 1})
+        raise InputError(f"two ensembles with the label {', '.join(same)}: give --label for each")
     temperature = None
     if args.temperature:
         if args.x != "eps":

@@ -114,7 +114,9 @@ def test_average_png_has_a_labelled_panel_per_quantity(two_ensembles, tmp_path, 
     png = tmp_path / "a.png"
     assert cli.main(["average", str(two_ensembles[0]), "--x", "eps/eps_c", "--y", "broken/bonds",
                      "Nseg_t/l", "--png", str(png)]) == 0
-    table = np.loadtxt(capsys.readouterr().out.splitlines()[1:])
+    printed = capsys.readouterr()
+    table = np.loadtxt(printed.out.splitlines()[1:])
+    assert printed.err.strip() == f"wrote {png}"    # on stderr: stdout is the table
     figure, = saved
     panels = [a for a in figure.axes if a.get_ylabel()]
     assert [a.get_ylabel() for a in panels] == [curve_figures.axis_label("broken/bonds"),
@@ -229,6 +231,11 @@ def test_decreasing_abscissa_is_refused(tmp_path):
     (["{m2}", "{m2}", "--label", "a", "--y", "broken/bonds", "--csv", "{tmp}/a.csv"],
      "1 --label for 2 ensemble folders"),
     (["{m2}", "--y", "broken/bonds"], "nothing to write"),
+    # issue 28, item 12: the same folder twice drew two identical entries
+    (["{m2}", "{m2}", "--label", "a", "--label", "b", "--y", "broken/bonds", "--csv",
+      "{tmp}/a.csv"], "ensemble folder given twice"),
+    (["{m2}", "{m4}", "--label", "a", "--label", "a", "--y", "broken/bonds", "--csv",
+      "{tmp}/a.csv"], "two ensembles with the label a: give --label for each"),
     # issue 20, item 13: a binary table ended in a UnicodeDecodeError traceback
     (["{m2}", "--x", "eps", "--y", "broken/bonds", "--png", "{tmp}/a.png",
       "--temperature", "{m2}/seed-1/log.lammps.bin"], "log.lammps.bin: not a text file"),
@@ -237,7 +244,7 @@ def test_errors_are_one_line(two_ensembles, tmp_path, capsys, arguments, message
     empty = tmp_path / "empty"
     empty.mkdir()
     (two_ensembles[0] / "seed-1" / "log.lammps.bin").write_bytes(bytes(range(128, 256)))
-    names = {"tmp": empty, "m2": two_ensembles[0]}
+    names = {"tmp": empty, "m2": two_ensembles[0], "m4": two_ensembles[1]}
     assert cli.main(["curves"] + [a.format(**names) for a in arguments]) == 1
     error = capsys.readouterr().err
     assert message in error and error.count("\n") == 1 and error.startswith("pyrocrack curves:")
@@ -292,7 +299,9 @@ def test_a_reader_that_stops_early_loses_nothing(tmp_path):
             cwd=tmp_path, capture_output=True, text=True,
             env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(tools),
                  "PYTHONDONTWRITEBYTECODE": "1"})
-        assert pipeline.returncode == 0 and pipeline.stderr == "", pipeline.stderr
+        # quiet but for the figure's "wrote" (on stderr, stdout being the table)
+        assert pipeline.returncode == 0 and pipeline.stderr in ("", f"wrote {png}\n"), \
+            pipeline.stderr
         assert len(pipeline.stdout.splitlines()) == 1
     assert png.stat().st_size > 0
     assert {p: p.stat().st_mtime_ns for p in tools.rglob("*.pyc")} == caches
