@@ -79,14 +79,15 @@ def test_partition_mode_takes_an_absolute_deck_path(build, examples, tmp_path):
 
 
 def test_flagship_deck_takes_any_number_of_steps(build, tmp_path):
-    """333 steps: dumps every 33 and restarts every 83 steps (the deck failed with "Expected
-    integer parameter" unless steps was a multiple of 20)."""
+    """333 steps: dumps every 33 steps and at the end, restarts every 83 steps (the deck failed
+    with "Expected integer parameter" unless steps was a multiple of 20)."""
     deck = TOP / "examples" / "pyrolysis" / "in.pyrolysis"
     subprocess.run([str(build / "bin" / "lmp"), "-in", str(deck), "-var", "nx", "30", "-var", "ny",
                     "6", "-var", "steps", "333", "-var", "out", "111", "-screen", "none"],
                    cwd=tmp_path, check=True)
     steps = [int(line.split()[0]) for line in
              (tmp_path / "dump.pyrolysis.atoms").read_text().split("ITEM: TIMESTEP\n")[1:]]
-    assert steps == list(range(0, 334, 33))
+    # and the final state (issue 28, item 12: the "last" snapshot was step 330 of 333)
+    assert steps == list(range(0, 334, 33)) + [333]
     assert sorted(int(p.name.split(".")[1]) for p in tmp_path.glob("pyrolysis.[0-9]*.restart")) \
         == [83, 166, 249, 332]
