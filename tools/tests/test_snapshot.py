@@ -192,8 +192,10 @@ def test_plain_snapshot_is_readable_and_has_a_colour_key(tmp_path):
     diameter = np.sqrt(axes.collections[0].get_sizes()[0]) / points_per_unit
     assert 0.4 < diameter < 0.8
     key = [t.get_text() for t in figure.legends[0].get_texts()]
-    assert key == [f"atom type 1: {5 * 200} atoms", "atom type 2: 200 atoms",
-                   "atom type 3: 200 atoms"]
+    # the flagship's names of its types, and the axes' units (issue 28, item 12)
+    assert key == [f"atom type 1, ply (fibres): {5 * 200} atoms",
+                   "atom type 2, bottom bar: 200 atoms", "atom type 3, top bar: 200 atoms"]
+    assert all(a.get_ylabel() == "y (length units)" for a in strips)
     _, figure = render(tmp_path / "dump.atoms", color="crack")
     key = [t.get_text() for t in figure.legends[0].get_texts()]
     assert key == [f"crack = 0: {count - 5 * 5} atoms", "crack = 7: 15 atoms",

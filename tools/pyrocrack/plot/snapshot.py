@@ -8,6 +8,7 @@ import math
 import numpy as np
 
 from .. import InputError
+from ..io.lattice import FLAGSHIP_ATOMS
 
 # kinds of broken springs, in drawing order (the last on top): colour, legend text
 KINDS = {
@@ -102,7 +103,7 @@ def strip_figure(xlo, xhi, ylo, yhi, count, head):
         axes.set_xlim(low, low + strip_width)
         axes.set_ylim(ylo, yhi)
         axes.set_aspect("equal")
-        axes.set_ylabel("y")
+        axes.set_ylabel("y (length units)")
         if count > 1:
             axes.set_title(f"x = {low:.0f} to {low + strip_width:.0f}", loc="left", fontsize=9,
                            pad=3)
@@ -117,6 +118,14 @@ def head_texts(figure, height, title, handles, ncol=3):
     if handles:
         figure.legend(handles=handles, loc="upper center", ncol=ncol, fontsize=9,
                       frameon=False, bbox_to_anchor=(0.5, 1 - 0.45 / height))
+
+
+def type_name(atom_type, types=FLAGSHIP_ATOMS):
+    """The flagship deck's name of an atom type (the ply, or which bar), with its number."""
+    names = {types.ply: "ply (fibres)", types.bottom: "bottom bar", types.top: "top bar",
+             types.left: "left bar", types.right: "right bar"}
+    name = names.get(int(atom_type)) if float(atom_type).is_integer() else None
+    return f"atom type {atom_type:g}" + (f", {name}" if name else "")
 
 
 def colour_groups(value, name):
@@ -164,7 +173,7 @@ def render(atoms, strips=None):
         from matplotlib import colormaps
         kinds = np.unique(atoms.types)
         groups = [(atoms.types == t, [colormaps["tab10"](i % 10)],
-                   f"atom type {t:g}: {(atoms.types == t).sum()} atoms")
+                   f"{type_name(t)}: {(atoms.types == t).sum()} atoms")
                   for i, t in enumerate(kinds)]
         bar = None
     else:
