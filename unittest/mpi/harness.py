@@ -53,3 +53,18 @@ def check(condition, message):
     failure with the message."""
     assert condition, message
     print("ok:", message)
+
+
+class Checks:
+    """Collects one test's failures, so that one run reports every mismatch (the test asserts
+    `not check.failures` at its end); the `check` fixture of conftest.py gives each test its own."""
+
+    def __init__(self):
+        self.failures = []
+
+    def __call__(self, condition, message):
+        if not condition:
+            self.failures.append(message)
+            print("FAIL:", message)
+        else:
+            print("ok:", message)

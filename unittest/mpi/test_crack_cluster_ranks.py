@@ -8,8 +8,6 @@ import math
 import pathlib
 import random
 
-import pytest
-
 import harness
 from crack_lattice import BROKEN, INTERFACE, MATRIX, SIDE_INTERFACE, Lattice
 from pyrocrack.analysis import crack_reference as ref
@@ -46,25 +44,6 @@ fix profile all ave/time 1 1 1 c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] c_cc[6] m
   file profile.txt format " %.17g"
 run 0
 """
-
-class Checks:
-    """Collects a test's failures, so that one run reports every mismatch (asserted at its end)."""
-
-    def __init__(self):
-        self.failures = []
-
-    def __call__(self, condition, message):
-        if not condition:
-            self.failures.append(message)
-            print("FAIL:", message)
-        else:
-            print("ok:", message)
-
-
-@pytest.fixture
-def check():
-    """A fresh collector per test: one test's failures do not fail the others."""
-    return Checks()
 
 
 def close(a, b, tol=1e-9):

@@ -8,8 +8,6 @@ import math
 import pathlib
 import random
 
-import pytest
-
 import harness
 from crack_lattice import BROKEN, INTERFACE, MATRIX, SIDE_INTERFACE, Lattice
 from pyrocrack.analysis import crack_reference as ref
@@ -67,25 +65,6 @@ fix right_bar right_beam aveforce NULL 0.0 NULL
 min_style cg
 minimize 0.0 1e-12 50000 500000
 """
-
-class Checks:
-    """Collects a test's failures, so that one run reports every mismatch (asserted at its end)."""
-
-    def __init__(self):
-        self.failures = []
-
-    def __call__(self, condition, message):
-        if not condition:
-            self.failures.append(message)
-            print("FAIL:", message)
-        else:
-            print("ok:", message)
-
-
-@pytest.fixture
-def check():
-    """A fresh collector per test: one test's failures do not fail the others."""
-    return Checks()
 
 
 def bar_groups(lat):
