@@ -303,3 +303,147 @@ def test_crack_snapshot_of_other_bond_types(dumps, tmp_path, capsys):
     assert cli.main(["snapshot", str(paths["atoms"]), str(tmp_path / "o.png"), "--matrix",
                      "5:6"]) == 1
     assert "go with --cracks" in capsys.readouterr().err
+
+
+def wide_dumps(folder, nx=40, ny=12, cut=20.25):
+    """Dumps (atoms, cracks, bonds) of a nx x ny scene whose matrix springs crossing x = cut are
+    broken at step 100 (crack 7, spanning: a through-band), and its profile file (bins of one
+    spacing over the ply, crack 1 counted in the bin of the cut at step 100)."""
+    _, xy, bonds = scene(nx, ny)
+    broken = {(a, b) for t, a, b in bonds
+              if t == 1 and (xy[a][0] - cut) * (xy[b][0] - cut) < 0}
+    paths = {name: folder / f"dump.{name}" for name in ("atoms", "cracks", "bonds")}
+    write_dump(paths["atoms"], (0, 100), ["id", "type", "x", "y", "crack"],
+               lambda step: [(i, 1, x, y, 0) for i, (x, y) in xy.items()])
+    write_dump(paths["cracks"], (0, 100), ["atom1", "atom2", "crack", "segmentation", "open",
+                                           "area", "xmid", "ymid"],
+               lambda step: [(a, b, 7, 1, 1, 0, 0, 0) for a, b in sorted(broken)]
+               if step == 100 else [], "ENTRIES")
+    write_dump(paths["bonds"], (0, 100), ["batom1", "batom2", "btype"],
+               lambda step: [(a, b, t + (step == 100 and (a, b) in broken))
+                             for t, a, b in bonds], "ENTRIES")
+    lines = ["# Time-averaged data for fix profile", "# TimeStep Number-of-rows"]
+    for step in (0, 100):
+        lines.append(f"{step} {nx}")
+        lines += [f"{b + 1} {b} 1 0 0 {1 if step == 100 and b == round(cut) else 0} 0"
+                  for b in range(nx)]
+    paths["profile"] = folder / "profile.pyrolysis"
+    paths["profile"].write_text("\n".join(lines) + "\n")
+    return paths
+
+
+def drawn(figure):
+    """The figure drawn by Agg at the command's resolution, as savefig draws it: its renderer."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    canvas = FigureCanvasAgg(figure)
+    figure.set_dpi(snapshot.DPI)
+    canvas.draw()
+    return canvas.get_renderer()
+
+
+def test_the_key_fits_the_figure_with_profile_and_through(tmp_path):
+    """issue 28, item 12: with --profile --through the key, in three columns, was wider than the
+    figure and clipped at both sides. Now it takes as many columns as fit, and the room above
+    the strips its rows need: the key lies inside the saved figure, under the title and above
+    the first strip."""
+    import dataclasses
+    paths = wide_dumps(tmp_path)
+    data = snapshots.read_cracks(paths["atoms"], paths["cracks"], paths["bonds"],
+                                 profile=paths["profile"], through=True)
+    # the key's numbers as long as those of an 800 x 20 ply of m = 10 at its end (the broken
+    # springs of the cut repeated)
+    cut = data.found["segmentation"][0]
+    found = {kind: (cut[np.arange(springs) % len(cut)], cracks) for kind, (springs, cracks) in
+             {"ends": (34, 0), "delamination": (1029, 0), "other": (2168, 398),
+              "segmentation": (1481, 36)}.items()}
+    counts, figure = snapshot.render_cracks(dataclasses.replace(data, found=found))
+    assert counts["relief"] == (0, 1) and counts["through"] == (1, 1)
+    figure.savefig(tmp_path / "key.png", dpi=snapshot.DPI)
+    renderer = drawn(figure)
+    page = figure.bbox
+    key = figure.legends[0].get_window_extent(renderer)
+    assert len(figure.legends[0].get_texts()) == 9
+    assert page.x0 <= key.x0 and key.x1 <= page.x1 and page.y0 <= key.y0 and key.y1 <= page.y1
+    title = figure._suptitle.get_window_extent(renderer)
+    assert page.x0 <= title.x0 and title.x1 <= page.x1 and title.y0 >= key.y1
+    top_strip = figure.axes[0].get_tightbbox(renderer)
+    assert key.y0 >= top_strip.y1
+    # the plain figure's key too, which is shorter: it keeps three columns
+    _, _, plain = render_cracks(paths["atoms"], paths["cracks"], paths["bonds"], step=0)
+    renderer = drawn(plain)
+    key = plain.legends[0].get_window_extent(renderer)
+    assert plain.bbox.x0 <= key.x0 and key.x1 <= plain.bbox.x1
+    assert len({round(t.get_window_extent(renderer).x0)
+                for t in plain.legends[0].get_texts()}) == 3    # columns
+
+
+def test_least_holding_paths_are_drawn_over_the_cracks(tmp_path):
+    """issue 28, item 12: the least-holding paths, thin, black, translucent and along their
+    cracks' segments, almost vanished under them. Now they are drawn over every crack
+    segment, as wide as those, opaque, in a colour no crack kind has, with a white edge."""
+    from matplotlib.collections import LineCollection
+    from matplotlib.colors import same_color
+    paths = wide_dumps(tmp_path)
+    _, counts, figure = render_cracks(paths["atoms"], paths["cracks"], paths["bonds"],
+                                      through=True)
+    assert counts["through"] == (1, 1)
+    for axes in figure.axes:
+        cracks = [c for c in axes.collections if isinstance(c, LineCollection)]
+        lines = [line for line in axes.lines if len(line.get_xdata()) > 1]    # not the ▲
+        assert len(lines) == counts["through"][0] and len(cracks) == len(snapshot.KINDS)
+        for line in lines:
+            assert line.get_zorder() > max(c.get_zorder() for c in cracks)
+            assert line.get_zorder() > max(c.get_zorder() for c in axes.collections)
+            assert line.get_linewidth() >= max(c.get_linewidths()[0] for c in cracks)
+            assert line.get_alpha() in (None, 1.0)
+            assert not any(same_color(line.get_color(), colour)
+                           for colour in [c for c, _ in snapshot.KINDS.values()]
+                           + [snapshot.RELIEF[0], "0.82", "0.45"])
+            assert line.get_path_effects()    # the white edge
+
+
+def test_many_crack_ids_get_distinct_colours(tmp_path):
+    """issue 28, item 12: crack colouring cycled through tab20's 20 colours, so that 200 crack
+    IDs shared them ten each. Now each ID in increasing order takes the next point of a
+    low-discrepancy sequence (R3) in hue, saturation and brightness: 200 IDs, 200 colours,
+    none grey, and neighbouring IDs far apart."""
+    from matplotlib.colors import to_rgb
+    rows = []
+    for c in range(400):    # a ply 400 x 3, crack c // 2 + 1 (IDs spread out) on column c
+        for r in range(3):
+            rows.append((len(rows) + 1, 1, c + 0.5 * (r % 2), r * ROW, 1000 * (c // 2 + 1)))
+    write_dump(tmp_path / "dump.atoms", (0,), ["id", "type", "x", "y", "crack"],
+               lambda step: rows)
+    _, figure = render(tmp_path / "dump.atoms", color="crack")
+    ids = np.array([row[4] for row in rows])
+    colours = {}
+    for axes in figure.axes:
+        for collection in axes.collections:
+            offsets, faces = collection.get_offsets(), collection.get_facecolors()
+            for (x, y), face in zip(offsets, faces):
+                crack = ids[np.argmin(np.hypot(*(np.array([r[2:4] for r in rows]) - (x, y)).T))]
+                colours.setdefault(crack, set()).add(tuple(np.round(face[:3] * 255)))
+    assert len(colours) == 200 and all(len(c) == 1 for c in colours.values())
+    distinct = {next(iter(c)) for c in colours.values()}
+    assert len(distinct) == 200
+    palette = snapshot.id_colours(200)
+    gaps = np.linalg.norm(palette[:, None] - palette[None], axis=2)[np.triu_indices(200, 1)]
+    assert gaps.min() > 0.05                                   # tab20 had 0 past 20 IDs
+    assert np.linalg.norm(np.diff(palette, axis=0), axis=1).min() > 0.3    # neighbours apart
+    assert np.linalg.norm(palette - to_rgb("0.8"), axis=1).min() > 0.15    # none is crack 0's
+    key = [t.get_text() for t in figure.legends[0].get_texts()]
+    assert key == ["crack ≠ 0: 1200 atoms, one colour per value (200 values)"]
+
+
+def test_the_plot_module_takes_data():
+    """issue 28, item 3: plot/snapshot.py read the dumps and ran the through-band analysis
+    inside render_cracks. It draws what analysis.snapshots reads (Atoms, Cracks): it imports
+    none of the package's readers or analyses."""
+    import ast
+    source = (pathlib.Path(snapshot.__file__)).read_text(encoding="utf-8")
+    imported = set()
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.ImportFrom) and node.level:
+            imported |= {f"{node.module}.{a.name}" if node.module else a.name
+                         for a in node.names}
+    assert imported == {"InputError", "io.lattice.FLAGSHIP_ATOMS"}

@@ -196,6 +196,11 @@ class Bands:
     def reference(self):
         return self.profile.reference
 
+    @property
+    def lowest(self):
+        """The indices of each group's least-holding minimum (the others are its branches)."""
+        return {min(g, key=lambda k: self.holding[self.bins[k]]) for g in self.groups}
+
 
 def holding(positions, pairs, kind, types=FLAGSHIP, width=1.0):
     """The Holding of the ply in bins of `width` over its x range."""

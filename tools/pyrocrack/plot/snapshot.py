@@ -46,9 +46,12 @@ def strip_count(width, height):
 
 # the segmentation cracks by relief (compute crack/cluster's count), from the profile file
 RELIEF = ("red", "segmentation cracks by relief (the count): {cracks}")
-# the through-bands of the bond topology alone (analysis.through_bands), the count's cross-check
+# the through-bands of the bond topology alone (analysis.through_bands), the count's cross-check:
+# the colour of their ▲ under the ply, and PATH that of their least-holding paths, drawn over the
+# cracks (a path runs along its crack's segments: drawn thin, black and under them, it was lost)
 THROUGH = ("black", "through-bands of the bond topology (least-holding paths, rule-free): "
            "{bands}")
+PATH = "magenta"
 BRANCH = "their branches (paths that meet a band's): {branches}"
 
 
@@ -80,6 +83,20 @@ def strips_for(strips, xlo, xhi, ylo, yhi, head):
     return strips
 
 
+# the strips' width and the margins left and right of them, in inches: the figure's width
+AXES_WIDTH, MARGINS = 11.0, (0.8, 0.3)
+FIGURE_WIDTH = MARGINS[0] + AXES_WIDTH + MARGINS[1]
+
+
+BAR_HEIGHT = 0.12    # the colour bar of a column of fractional values, in inches
+
+
+def head_height(key_height, bar=False):
+    """The inches above the strips: the title, the key of key_height inches and (bar) a
+    colour bar with its ticks and label under the key."""
+    return KEY_TOP + key_height + (0.25 + BAR_HEIGHT + 0.5 if bar else 0.15)
+
+
 def strip_figure(xlo, xhi, ylo, yhi, count, head):
     """A Figure of `count` stacked strips of the range [xlo, xhi] x [ylo, yhi], each an axes of
     the data's aspect ratio exactly, 11 inches wide, with `head` inches above them for the title
@@ -88,7 +105,7 @@ def strip_figure(xlo, xhi, ylo, yhi, count, head):
     from matplotlib.figure import Figure
 
     strip_width = (xhi - xlo) / count
-    left, axes_width, right = 0.8, 11.0, 0.3
+    left, axes_width, right = MARGINS[0], AXES_WIDTH, MARGINS[1]
     above, below, foot = 0.3 if count > 1 else 0.1, 0.35, 0.35
     strip_height = axes_width * (yhi - ylo) / strip_width
     width = left + axes_width + right
@@ -112,12 +129,39 @@ def strip_figure(xlo, xhi, ylo, yhi, count, head):
     return figure, strips, axes_width * 72.0 / strip_width, height
 
 
+# the key: its font, and where it is (inches from the figure's top to its top)
+KEY = {"loc": "upper center", "fontsize": 9, "frameon": False}
+KEY_TOP = 0.45
+
+
+def key_layout(handles, width, most=3):
+    """The columns of the key of `handles` and its height in inches: the most columns, up to
+    `most`, in which it fits a figure `width` inches wide with 0.1 inch to spare at each side
+    (the key of --profile --through in three columns was wider than the figure, clipped at
+    both sides), measured on a scratch figure."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    if not handles:
+        return 1, 0.0
+    scratch = Figure(figsize=(width, 4.0))
+    renderer = FigureCanvasAgg(scratch).get_renderer()
+    ncol = min(most, len(handles))
+    while True:
+        legend = scratch.legend(handles=handles, ncol=ncol, **KEY)
+        box = legend.get_window_extent(renderer)
+        legend.remove()
+        if box.width / scratch.dpi <= width - 0.2 or ncol == 1:
+            return ncol, box.height / scratch.dpi
+        ncol -= 1
+
+
 def head_texts(figure, height, title, handles, ncol=3):
-    """The title and the key (a legend of `handles`) above the strips."""
+    """The title and the key (a legend of `handles` in `ncol` columns) above the strips."""
     figure.suptitle(title, y=1 - 0.15 / height)
     if handles:
-        figure.legend(handles=handles, loc="upper center", ncol=ncol, fontsize=9,
-                      frameon=False, bbox_to_anchor=(0.5, 1 - 0.45 / height))
+        figure.legend(handles=handles, ncol=ncol, bbox_to_anchor=(0.5, 1 - KEY_TOP / height),
+                      **KEY)
 
 
 def type_name(atom_type, types=FLAGSHIP_ATOMS):
@@ -128,28 +172,46 @@ def type_name(atom_type, types=FLAGSHIP_ATOMS):
     return f"atom type {atom_type:g}" + (f", {name}" if name else "")
 
 
+# Roberts' R3 sequence (the golden ratio's step in three dimensions: g is the real root of
+# g^4 = g + 1) through hue, saturation and brightness: the k-th colour of
+# k * (1/g, 1/g^2, 1/g^3) mod 1, so that colours of consecutive k lie far apart and many stay
+# distinct (200 at least 0.07 apart in RGB; tab20 repeated its colours past 20)
+R3 = 1.22074408460575947536
+SATURATION, BRIGHTNESS = (0.55, 1.0), (0.5, 0.95)
+
+
+def id_colours(count):
+    """`count` RGB colours, one for each of `count` whole-number IDs in increasing order: the
+    R3 sequence's points in hue, saturation (0.55 to 1: never the grey of 0) and brightness
+    (0.5 to 0.95), starting from its middle. Shape (count, 3)."""
+    from matplotlib.colors import hsv_to_rgb
+
+    k = np.arange(count)[:, None]
+    step = np.array([1.0 / R3, 1.0 / R3 ** 2, 1.0 / R3 ** 3])
+    h, s, v = np.mod(0.5 + k * step, 1.0).T
+    return hsv_to_rgb(np.column_stack([h, SATURATION[0] + np.ptp(SATURATION) * s,
+                                       BRIGHTNESS[0] + np.ptp(BRIGHTNESS) * v]))
+
+
 def colour_groups(value, name):
     """How render colours a per-atom column: [(mask, colours, key text)] and, for a column of
     fractional values, (low, high) for a colour bar (else None). 0 is grey; a column of
-    whole numbers (crack IDs) gets one colour of tab20 per value, neighbouring IDs far apart."""
-    from matplotlib import colormaps
-
+    whole numbers (crack IDs) gets one colour per value (id_colours, the values in increasing
+    order: neighbouring IDs far apart)."""
     zero = value == 0
     groups = [(zero, "0.8", f"{name} = 0: {zero.sum()} atoms")] if zero.any() else []
     ids = np.unique(value[~zero])
     if not len(ids):
         return groups, None
     if np.all(ids == np.round(ids)):
-        shuffled = np.random.default_rng(1).permutation(len(ids))
-        palette = colormaps["tab20"]
-        index = dict(zip(ids, shuffled))
+        palette = id_colours(len(ids))
         if len(ids) <= 6:
-            groups += [(value == v, [palette(index[v] % 20)], f"{name} = {v:g}: "
-                        f"{(value == v).sum()} atoms") for v in ids]
+            groups += [(value == v, [tuple(palette[i])], f"{name} = {v:g}: "
+                        f"{(value == v).sum()} atoms") for i, v in enumerate(ids)]
         else:
-            colours = [palette(index[v] % 20) for v in value[~zero]]
-            groups.append((~zero, colours, f"{name} ≠ 0: {(~zero).sum()} atoms, one colour per "
-                           f"value ({len(ids)} values)"))
+            colours = palette[np.searchsorted(ids, value[~zero])]
+            groups.append((~zero, [tuple(c) for c in colours], f"{name} ≠ 0: {(~zero).sum()} "
+                           f"atoms, one colour per value ({len(ids)} values)"))
         return groups, None
     groups.append((~zero, value[~zero], f"{name} ≠ 0 (colour bar)"))
     return groups, (float(ids.min()), float(ids.max()))
@@ -178,7 +240,11 @@ def render(atoms, strips=None):
         bar = None
     else:
         groups, bar = [(np.ones(len(x), dtype=bool), "0.3", f"atoms: {len(x)}")], None
-    head = 1.6 if bar else 1.1
+    handles = [Line2D([], [], color=c if isinstance(c, str) else c[0], marker="o",
+                      linestyle="", label=text)
+               for _, c, text in groups if isinstance(c, (str, list))]
+    ncol, key_height = key_layout(handles, FIGURE_WIDTH)
+    head = head_height(key_height, bar is not None)
     count = strips_for(strips, xlo, xhi, ylo, yhi, head)
     figure, strips, scale, height = strip_figure(xlo, xhi, ylo, yhi, count, head)
     dot = (0.6 * spacing * scale) ** 2
@@ -190,13 +256,12 @@ def render(atoms, strips=None):
                                         vmin=bar[0], vmax=bar[1], linewidths=0)
             else:
                 axes.scatter(x[mask], y[mask], s=dot, c=colours, linewidths=0)
-    handles = [Line2D([], [], color=c if isinstance(c, str) else c[0], marker="o",
-                      linestyle="", label=text)
-               for _, c, text in groups if isinstance(c, (str, list))]
     title = f"{atoms.name} at {atoms.time}"
-    head_texts(figure, height, title + (f", coloured by {color}" if color else ""), handles)
+    head_texts(figure, height, title + (f", coloured by {color}" if color else ""), handles,
+               ncol)
     if mappable is not None:
-        bar_axes = figure.add_axes([0.3, 1 - 1.05 / height, 0.4, 0.12 / height])
+        top = KEY_TOP + key_height + 0.25 + BAR_HEIGHT
+        bar_axes = figure.add_axes([0.3, 1 - top / height, 0.4, BAR_HEIGHT / height])
         figure.colorbar(mappable, cax=bar_axes, orientation="horizontal", label=color)
     return figure
 
@@ -205,9 +270,11 @@ def render_cracks(data, strips=None):
     """Figure of the broken springs of one timestep (analysis.snapshots.Cracks) drawn as crack
     segments over faint fibres; with the profile's relief bands the segmentation cracks by
     relief as red bands across the ply; with the through-bands of the bond topology their
-    least-holding paths, marked under the ply; the title gives the time (eps/eps_c where the
-    log has it). Returns {kind: (springs, cracks)} (and "relief": (0, cracks) with a profile,
-    "through": (minima, bands) with through-bands) and the Figure."""
+    least-holding paths over the cracks, each marked under the ply; the title gives the time
+    (eps/eps_c where the log has it). Returns {kind: (springs, cracks)} (and "relief":
+    (0, cracks) with a profile, "through": (minima, bands) with through-bands) and the
+    Figure."""
+    from matplotlib import patheffects
     from matplotlib.collections import LineCollection
     from matplotlib.lines import Line2D
 
@@ -215,23 +282,42 @@ def render_cracks(data, strips=None):
     atom = {"x": data.x, "y": data.y}
     segments = {k: crack_segments(positions, pairs, spacing / math.sqrt(3.0))
                 for k, (pairs, _) in found.items()}
-    profile, bands = data.bands is not None, data.bands or []
+    bands = data.bands or []
     found_bands = data.through
-    through = found_bands is not None
-    if through:
-        # each band's least-holding minimum filled, its branches hollow
-        heads = {min(g, key=lambda k: found_bands.holding[found_bands.bins[k]])
-                 for g in found_bands.groups}
     fibre, beam = data.ply[ids], ~data.ply[ids]
+
+    # the key first: its size sets the room above the strips
+    counts = {k: (len(pairs), cracks) for k, (pairs, cracks) in found.items()}
+    handles = [Line2D([], [], color=colour, linewidth=2.5, label=legend_text(text, *counts[k]))
+               for k, (colour, text) in reversed(KINDS.items())]
+    if data.bands is not None:
+        cracks = len({n for *_, n in bands})
+        counts["relief"] = (0, cracks)
+        handles.insert(0, Line2D([], [], color=RELIEF[0], marker="v", linewidth=6, alpha=0.4,
+                                 label=RELIEF[1].format(cracks=cracks)))
+    if found_bands is not None:
+        minima, groups = len(found_bands.x), len(found_bands.groups)
+        counts["through"] = (minima, groups)
+        handles[:0] = [Line2D([], [], color=PATH, marker="^", mfc=THROUGH[0], mec=THROUGH[0],
+                              linewidth=2.0, label=THROUGH[1].format(bands=groups)),
+                       Line2D([], [], color=THROUGH[0], marker="^", mfc="white", linestyle="",
+                              label=BRANCH.format(branches=minima - groups))]
+    handles += [Line2D([], [], color=c, marker="o", linestyle="", label=text)
+                for c, text in (("0.82", "fibres of the ply"), ("0.45", "rigid beams"))]
+    ncol, key_height = key_layout(handles, FIGURE_WIDTH)
+    head = head_height(key_height)
 
     xlo, xhi = atom["x"].min() - spacing, atom["x"].max() + spacing
     ylo, yhi = atom["y"].min() - spacing, atom["y"].max() + spacing
-    count = strips_for(strips, xlo, xhi, ylo, yhi, 1.1)
-    figure, panels, scale, height = strip_figure(xlo, xhi, ylo, yhi, count, 1.1)
+    count = strips_for(strips, xlo, xhi, ylo, yhi, head)
+    figure, panels, scale, height = strip_figure(xlo, xhi, ylo, yhi, count, head)
     dot_size = (0.35 * spacing * scale) ** 2
     line_width = min(max(0.15 * scale, 1.0), 2.5)
     ply_y = atom["y"][fibre]
     middle = 0.5 * (ply_y.min() + ply_y.max())
+    # the least-holding paths over everything else: a contrasting colour with a white edge,
+    # as wide as the crack segments (a path runs along its crack's)
+    halo = [patheffects.withStroke(linewidth=line_width + 1.5, foreground="white")]
     for axes in panels:
         for a, b, slope, _ in bands:
             # the band along the cut the crack was counted on, from interface to interface
@@ -240,36 +326,20 @@ def render_cracks(data, strips=None):
             axes.fill(xs, ys, color=RELIEF[0], alpha=0.18, lw=0)
             axes.plot([0.5 * (a + b) + slope * (ply_y.max() - middle)],
                       [ply_y.max() + 0.6 * spacing], marker="v", color=RELIEF[0], ms=5)
-        if through:
-            for path in found_bands.paths:
-                axes.plot(path[:, 0], path[:, 1], color=THROUGH[0], lw=0.6 * line_width,
-                          alpha=0.6)
-            for k, x in enumerate(found_bands.x):
-                axes.plot([x], [ply_y.min() - 0.6 * spacing], marker="^", color=THROUGH[0],
-                          ms=4, mfc=THROUGH[0] if k in heads else "white")
         axes.scatter(atom["x"][fibre], atom["y"][fibre], s=dot_size, c="0.82", linewidths=0)
         axes.scatter(atom["x"][beam], atom["y"][beam], s=dot_size, c="0.45", linewidths=0)
         for kind, (colour, _) in KINDS.items():
             axes.add_collection(LineCollection(segments[kind], colors=colour,
                                                linewidths=line_width, label=kind))
-    counts = {k: (len(pairs), cracks) for k, (pairs, cracks) in found.items()}
-    handles = [Line2D([], [], color=colour, linewidth=2.5, label=legend_text(text, *counts[k]))
-               for k, (colour, text) in reversed(KINDS.items())]
-    if profile:
-        cracks = len({n for *_, n in bands})
-        counts["relief"] = (0, cracks)
-        handles.insert(0, Line2D([], [], color=RELIEF[0], marker="v", linewidth=6, alpha=0.4,
-                                 label=RELIEF[1].format(cracks=cracks)))
-    if through:
-        minima, groups = len(found_bands.x), len(found_bands.groups)
-        counts["through"] = (minima, groups)
-        handles[:0] = [Line2D([], [], color=THROUGH[0], marker="^", linewidth=0.8,
-                              label=THROUGH[1].format(bands=groups)),
-                       Line2D([], [], color=THROUGH[0], marker="^", mfc="white", linestyle="",
-                              label=BRANCH.format(branches=minima - groups))]
-    handles += [Line2D([], [], color=c, marker="o", linestyle="", label=text)
-                for c, text in (("0.82", "fibres of the ply"), ("0.45", "rigid beams"))]
+        if found_bands is not None:
+            for path in found_bands.paths:
+                axes.plot(path[:, 0], path[:, 1], color=PATH, lw=line_width, zorder=3,
+                          path_effects=halo, label="least-holding path")
+            for k, x in enumerate(found_bands.x):
+                axes.plot([x], [ply_y.min() - 0.6 * spacing], marker="^", color=THROUGH[0],
+                          ms=4, mfc=THROUGH[0] if k in found_bands.lowest else "white",
+                          zorder=3)
     head_texts(figure, height, f"Broken springs at {data.time} (mean intact "
                f"spring length s = {spacing:.3g}; crack segments of length s/$\\sqrt{{3}}$)",
-               handles)
+               handles, ncol)
     return counts, figure
