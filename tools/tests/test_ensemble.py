@@ -4,7 +4,12 @@ the restart file and the dumps kept across resumes (killed at every point betwee
 import functools
 import io
 import json
+import os
+import pathlib
+import re
+import stat
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -155,8 +160,12 @@ def test_failed_sample_is_reported_and_the_others_run(tmp_path, capsys, monkeypa
     out, err = capsys.readouterr()
     assert out.splitlines() == ["seed 1: ran", "seed 3: ran", "2 ran, 1 failed"]
     log = tmp_path / "runs" / "seed-2" / "log.lammps"
-    assert err.splitlines() == [f"seed 2: failed: exit code 1: ERROR: Illegal fix gear command "
-                                f"(src/fix_gear.cpp:80) (log: {log})"]
+    # stderr is no terminal here: no bar, a plain line per finished sample (issue 28, item 11)
+    assert [re.sub(r"\(elapsed [\d:]+\)", "(elapsed T)", line) for line in err.splitlines()] == [
+        "pyrocrack ensemble: 1/3 samples done (elapsed T)",
+        f"seed 2: failed: exit code 1: ERROR: Illegal fix gear command (src/fix_gear.cpp:80) "
+        f"(log: {log})", "pyrocrack ensemble: 2/3 samples done (elapsed T)",
+        "pyrocrack ensemble: 3/3 samples done (elapsed T)"]
     assert not (log.parent / "finished").exists()
 
 
@@ -169,6 +178,60 @@ def test_bar_shows_the_running_samples_step_and_strain(tmp_path):
     run(tmp_path, [1, 2], FakeLammps(polls=2), bar_file=screen)
     shown = screen.getvalue()
     assert "seed 2: step 1000, eps/eps_c 1" in shown and "2/2" in shown
+    assert "samples done" not in shown    # the bar says it
+
+
+def test_without_a_terminal_plain_lines_say_how_far(tmp_path, monkeypatch):
+    """issue 28, item 11: with stdout redirected and no terminal for the bar, a sample of hours
+    said nothing until it ended. Now plain lines on stderr: the running sample's step and
+    eps/eps_c every PLAIN_SECONDS, and the samples done so far."""
+    monkeypatch.setattr(ensemble, "PLAIN_SECONDS", 0.0)
+    pipe = io.StringIO()    # no terminal
+    run(tmp_path, [1, 2], FakeLammps(polls=2), bar_file=pipe)
+    lines = [re.sub(r"\(elapsed [\d:]+\)", "(elapsed T)", line)
+             for line in pipe.getvalue().splitlines()]
+    assert lines == ["pyrocrack ensemble: seed 1: step 1000, eps/eps_c 1 (elapsed T)"] * 2 + [
+        "pyrocrack ensemble: 1/2 samples done (elapsed T)"] + [
+        "pyrocrack ensemble: seed 2: step 1000, eps/eps_c 1 (elapsed T)"] * 2 + [
+        "pyrocrack ensemble: 2/2 samples done (elapsed T)"]
+    monkeypatch.setattr(ensemble, "PLAIN_SECONDS", 3600.0)    # a line an hour at most
+    pipe = io.StringIO()
+    run(tmp_path, [3], FakeLammps(polls=2), bar_file=pipe)
+    assert [line.split(" (")[0] for line in pipe.getvalue().splitlines()] == [
+        "pyrocrack ensemble: 1/1 samples done"]
+
+
+FAKE_LMP = r'''#!{python}
+import pathlib, sys
+args = sys.argv[1:]
+print("LAMMPS (4 Jul 2026)")
+if "-log" in args and args[args.index("-log") + 1] != "none":
+    log = pathlib.Path(args[args.index("-log") + 1])
+    rows = "\n".join(f"  {{s:8d}}   {{s / 1000:.3f}}   {{s // 100}}" for s in range(0, 1001, 100))
+    log.write_text("LAMMPS (4 Jul 2026)\n   Step          eps/eps_c      broken\n" + rows
+                   + "\nLoop time of 0.1 on 1 procs for 10 steps with 4 atoms\n")
+'''
+
+
+def test_progress_lines_when_stdout_and_stderr_are_pipes(tmp_path):
+    """issue 28, item 11, as a user meets it: `pyrocrack ensemble ... > out 2> err` with a
+    program that runs (a fake LAMMPS): stdout has a line per sample and the summary, stderr the
+    samples done."""
+    fake = tmp_path / "fake-lmp"
+    fake.write_text(FAKE_LMP.format(python=sys.executable))
+    fake.chmod(fake.stat().st_mode | stat.S_IXUSR)
+    tools = pathlib.Path(__file__).resolve().parents[1]
+    done = subprocess.run([sys.executable, "-m", "pyrocrack", "ensemble", str(deck(tmp_path)),
+                           "--seeds", "1-2", "--out", str(tmp_path / "runs"), "--lmp", str(fake)],
+                          cwd=tmp_path, capture_output=True, text=True, timeout=120,
+                          env={"PATH": os.environ.get("PATH", "/usr/bin:/bin"),
+                               "PYTHONPATH": str(tools), "PYTHONDONTWRITEBYTECODE": "1"})
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.splitlines() == ["seed 1: ran", "seed 2: ran", "2 ran"]
+    assert [re.sub(r"\(elapsed [\d:]+\)", "(elapsed T)", line)
+            for line in done.stderr.splitlines()] == [
+        "pyrocrack ensemble: 1/2 samples done (elapsed T)",
+        "pyrocrack ensemble: 2/2 samples done (elapsed T)"]
 
 
 @pytest.mark.parametrize("command, message", [

@@ -20,6 +20,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import time
 
 from .. import InputError
 from ..io import logfile
@@ -449,11 +450,23 @@ class stopped_by_signals:
         return False
 
 
+# without a terminal for the bar: how often a line says how far the running sample is
+PLAIN_SECONDS = 60.0
+
+
+def strain_text(row):
+    return f", eps/eps_c {row['eps/eps_c']:.3g}" if "eps/eps_c" in row else ""
+
+
 def run_ensemble(lmp, deck, seeds, out, variables=None, nprocs=1, popen=subprocess.Popen,
                  adopt=False, bar_file=None, retry=False):
     """Run every seed; returns {seed: 'ran', 'resumed', 'skipped', 'refused' or 'failed'}.
     A progress bar over the samples (on a terminal) shows the running one's step and
-    eps/eps_c from its log; a line per sample says what became of it."""
+    eps/eps_c from its log; a line per sample says what became of it. Where bar_file (default
+    stderr) is no terminal, the bar is off and plain lines go there instead: one per finished
+    sample ('pyrocrack ensemble: 3/9 samples done (elapsed 00:42)') and, every PLAIN_SECONDS,
+    the running sample's step and eps/eps_c (with stdout redirected as well, a sample of hours
+    said nothing until it ended)."""
     from tqdm import tqdm
 
     if not pathlib.Path(deck).is_file():
@@ -464,14 +477,27 @@ def run_ensemble(lmp, deck, seeds, out, variables=None, nprocs=1, popen=subproce
     check_out(out)
     version = lammps_version(lmp)
     outcome = {}
-    with tqdm(seeds, unit="sample", file=bar_file or sys.stderr, disable=None,
+    stream = bar_file or sys.stderr
+    start = time.monotonic()
+
+    def plain(text):
+        elapsed = tqdm.format_interval(time.monotonic() - start)
+        print(f"pyrocrack ensemble: {text} (elapsed {elapsed})", file=stream, flush=True)
+
+    with tqdm(seeds, unit="sample", file=stream, disable=None,
               dynamic_ncols=True) as bar, stopped_by_signals() as stop:
-        for seed in bar:
+        for done, seed in enumerate(bar):
             stop.seed = seed
+            said = [time.monotonic()]
+
             def progress(row):
-                if row:
-                    strain = f", eps/eps_c {row['eps/eps_c']:.3g}" if "eps/eps_c" in row else ""
-                    bar.set_postfix_str(f"seed {seed}: step {row['Step']:.0f}{strain}")
+                if not row:
+                    return
+                if not bar.disable:
+                    bar.set_postfix_str(f"seed {seed}: step {row['Step']:.0f}{strain_text(row)}")
+                elif time.monotonic() - said[0] >= PLAIN_SECONDS:
+                    said[0] = time.monotonic()
+                    plain(f"seed {seed}: step {row['Step']:.0f}{strain_text(row)}")
             bar.set_postfix_str(f"seed {seed}")
             try:
                 outcome[seed] = run_sample(lmp, deck, seed, out, variables, nprocs, version,
@@ -483,4 +509,6 @@ def run_ensemble(lmp, deck, seeds, out, variables=None, nprocs=1, popen=subproce
             except (InputError, OSError) as error:    # a garbled or unreadable file of it
                 outcome[seed] = "failed"
                 bar.write(f"seed {seed}: failed: {error}", file=sys.stderr)
+            if bar.disable:
+                plain(f"{done + 1}/{len(seeds)} samples done")
     return outcome
