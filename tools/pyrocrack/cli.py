@@ -188,21 +188,31 @@ def cmd_residual(args):
     out = pathlib.Path(args.out) if args.out else folder / "residual"
     print(f"{len(chosen)} restart files of {folder}, k = {run.k:g} (from {run.k_from}); "
           f"a work folder each in {out}")
+    from tqdm import tqdm
     rows, failed = [], 0
-    for step, restart in chosen:
-        variables = residual.deck_variables(run, step, args.probe, args.ftol, args.maxiter)
-        try:
-            found = residual.probe(args.lmp, deck, step, restart, out / f"step-{step}",
-                                   variables, args.np, args.rerun)
-        except residual.ProbeError as error:
-            print(f"pyrocrack residual: {error}", file=sys.stderr)
-            failed += 1
-            continue
-        for warning in found.warnings:
-            print(f"pyrocrack residual: step {step}: {warning}", file=sys.stderr)
-        took = f" in {found.seconds:.1f} s" if found.outcome == "ran" else ""
-        print(f"step {step}: {found.outcome}{took} ({found.log})", flush=True)
-        rows.append(residual.row(found, run))
+    # a bar over the probes on a terminal, with the running one's stage; a pipe or a log gets
+    # the lines below alone
+    with tqdm(total=len(chosen), desc="residual", unit="probe", leave=False, disable=None,
+              file=sys.stderr, dynamic_ncols=True) as bar:
+        for step, restart in chosen:
+            variables = residual.deck_variables(run, step, args.probe, args.ftol, args.maxiter)
+            bar.set_postfix_str(f"step {step}")
+            try:
+                found = residual.probe(
+                    args.lmp, deck, step, restart, out / f"step-{step}", variables, args.np,
+                    args.rerun, lambda text: bar.set_postfix_str(f"step {step}: {text}"))
+            except residual.ProbeError as error:
+                bar.write(f"pyrocrack residual: {error}", file=sys.stderr)
+                failed += 1
+                bar.update()
+                continue
+            for warning in found.warnings:
+                bar.write(f"pyrocrack residual: step {step}: {warning}", file=sys.stderr)
+            took = f" in {found.seconds:.1f} s" if found.outcome == "ran" else ""
+            bar.write(f"step {step}: {found.outcome}{took} ({found.log})", file=sys.stdout)
+            sys.stdout.flush()
+            rows.append(residual.row(found, run))
+            bar.update()
     if rows:
         table = pathlib.Path(args.csv) if args.csv else out / "residual.csv"
         residual.write_csv(table, rows)

@@ -3,6 +3,7 @@ the deck would. The restart header's step, the deck's lines (not their echoes), 
 stretch from the run's log at a restart's step, k from the record or the log, the choice of the
 restarts, the work folders and their reuse, the table and the figure, and a deck's ERROR as one
 line naming the restart. The deck itself on real restart files: unittest/mpi/test_residual.py."""
+import io
 import json
 import math
 import os
@@ -282,3 +283,58 @@ def test_the_default_deck_is_the_checkouts():
     assert residual.DECK.exists() and residual.check_deck(residual.DECK) == residual.DECK
     assert os.path.basename(residual.DECK) == "in.residual"
     assert math.isclose(residual.DEFAULT_K, 100.0)
+
+
+# a fake LAMMPS that takes its time: the deck's stages one after another, each after a thermo
+# row of its minimize, as the real deck writes them
+SLOW_LMP = r'''#!{python}
+import pathlib, re, sys, time
+args = sys.argv[1:]
+var = {{args[i + 1]: args[i + 2] for i, a in enumerate(args) if a == "-var"}}
+log = pathlib.Path(args[args.index("-log") + 1])
+step = int(re.search(r"\.(\d+)\.restart$", var["restart"]).group(1))
+stages = [f"residual: state A: step {{step}} broken 1 settling_broke 0 stress 0.01 Nseg_t/l 0.5 "
+          "Nseg_rule_t/l 0.1 porosity 0 closed 0 open 0 delaminated 0 load 0.5",
+          "residual: stretch: E_x 100 E_x/E0 0.9", "residual: shear: G 40 G/G0 0.8"]
+log.write_text("LAMMPS (fake)\n")
+for k, line in enumerate(stages):
+    with open(log, "a") as out:
+        out.write(f"   Step          PotEng          Fnorm\n  {{step + 100 * (k + 1)}}  -1  "
+                  f"0.{{k + 1}}\nLoop time of 0.1\n")
+    time.sleep(0.25)
+    with open(log, "a") as out:
+        out.write(line + "\n")
+'''
+
+
+def test_a_bar_on_a_terminal_shows_each_probes_stage(tmp_path, deck, monkeypatch, capsys):
+    """issue 28, item 11: the probes (minutes each) showed nothing until each ended. On a
+    terminal a bar over the probes shows the running one's stage (settling, stretch probe,
+    shear probe) with minimize's step and force norm, read from its log; without a terminal
+    there is no bar and the output is the lines it was."""
+    from pyrocrack.runs import ensemble
+    monkeypatch.setattr(ensemble, "POLL_SECONDS", 0.05)
+    slow = tmp_path / "slow-lmp"
+    slow.write_text(SLOW_LMP.format(python=sys.executable))
+    slow.chmod(slow.stat().st_mode | stat.S_IXUSR)
+    run = make_run(tmp_path / "run")
+    argv = ["residual", str(run), "--lmp", str(slow), "--deck", deck, "--steps", "1000", "2000"]
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    screen = Terminal()
+    monkeypatch.setattr(sys, "stderr", screen)
+    assert cli.main(argv) == 0
+    shown = screen.getvalue()
+    for text in ("step 1000: settling, step 1100, fnorm 0.1",
+                 "step 1000: stretch probe, step 1200, fnorm 0.2",
+                 "step 2000: shear probe, step 2300, fnorm 0.3", "1/2", "residual"):
+        assert text in shown, text
+    out = capsys.readouterr()[0]
+    assert "step 1000: ran in" in out and "step 2000: ran in" in out
+    monkeypatch.setattr(sys, "stderr", io.StringIO())    # a pipe: no bar
+    assert cli.main(argv + ["--rerun"]) == 0
+    assert sys.stderr.getvalue() == ""
+    assert residual.stage(tmp_path / "no-log", None) == "settling"

@@ -252,9 +252,30 @@ class Probe:
     seconds: float = 0.0
 
 
-def probe(lmp, deck, step, restart, workdir, variables, nprocs=1, rerun=False):
+# the deck's stages, each ended by its `residual:` line (the value parse_log then has)
+STAGES = (("settling", "settling_broke"), ("stretch probe", "E_x/E0"), ("shear probe", "G/G0"))
+
+
+def stage(log, row):
+    """How far a running probe is, from its log: its stage (settling, stretch probe, shear
+    probe), and minimize's step and force norm from the last thermo row (None: no row yet)."""
+    try:
+        values, _ = parse_log(log)
+    except (OSError, InputError):    # not written yet, or written as it is read
+        values = {}
+    text = next((name for name, done in STAGES if done not in values), "done")
+    if row and "Step" in row:
+        text += f", step {row['Step']:.0f}"
+        if "Fnorm" in row:
+            text += f", fnorm {row['Fnorm']:.3g}"
+    return text
+
+
+def probe(lmp, deck, step, restart, workdir, variables, nprocs=1, rerun=False,
+          progress=lambda text: None):
     """Run the deck on one restart file in workdir (or reuse the finished probe there of the
-    same settings); a ProbeError names the restart and the deck's ERROR line."""
+    same settings); a ProbeError names the restart and the deck's ERROR line. While it runs,
+    progress(text) is passed its stage (`stage`) every ensemble.POLL_SECONDS."""
     workdir = pathlib.Path(workdir)
     workdir.mkdir(parents=True, exist_ok=True)
     log = workdir / "log.lammps"
@@ -277,16 +298,14 @@ def probe(lmp, deck, step, restart, workdir, variables, nprocs=1, rerun=False):
     cmd = command(lmp, deck, restart, variables, nprocs)
     start = time.monotonic()
     try:
-        done = subprocess.run(cmd, cwd=workdir, env=ensemble.mpi_env(), stdout=subprocess.DEVNULL,
-                              stderr=subprocess.PIPE, text=True, errors="replace")
+        code, last = ensemble.run_lammps(cmd, workdir, log.name,
+                                         lambda row: progress(stage(log, row)), subprocess.Popen)
     except OSError as error:
         raise InputError(f"cannot run {cmd[0]}: {error.strerror}") from None
     seconds = time.monotonic() - start
-    if done.returncode != 0:
-        stderr = done.stderr.strip().splitlines()
-        reason = (sample.error_line(log) or (stderr[-1] if stderr else "")
-                  or "no ERROR line in the log")
-        raise ProbeError(f"{restart}: exit code {done.returncode}: {reason} (log: {log})")
+    if code != 0:
+        reason = sample.error_line(log) or last or "no ERROR line in the log"
+        raise ProbeError(f"{restart}: exit code {code}: {reason} (log: {log})")
     values, warnings = parse_log(log)
     if not complete(values):
         raise ProbeError(f"{restart}: the deck ended without its residual lines (log: {log}; "
