@@ -255,9 +255,9 @@ def cmd_mmd(args):
                                                  args.temperature)
         mmd.plies_at(params, args.temperature)      # the temperature's check, before the work
         where = f"properties at T = {args.temperature:g} K"
-    laminates = [mmd.damage_curve(params, t, outer, temperature, misfit, args.g_mc)
-                 for outer in mmd.outer_choices(args.lam, args.outer_thickness)
-                 for t in args.thickness or mmd.DEFAULT_THICKNESSES_MM]
+    laminates = mmd.damage_curves(params, [(t, outer) for outer in mmd.outer_choices(
+        args.lam, args.outer_thickness) for t in args.thickness or mmd.DEFAULT_THICKNESSES_MM],
+        temperature, misfit, args.g_mc)
     title = (f"MMD analysis (Hashin's stresses, Nairn's energy release rates), {where}\n"
              rf"$G_{{mc}} = G_{{dc}}$ = {args.g_mc or params['G_mc_J_per_m2']:g} J/m², "
              rf"$\varepsilon_c$ = {100 * eps_c:g} % (the paper's 1.0176 read as percent)")

@@ -507,6 +507,37 @@ def test_cli_writes_the_curves_and_the_figures(tmp_path, capsys):
     assert (tmp_path / "a.png").stat().st_size > 0 and (tmp_path / "b.png").stat().st_size > 0
 
 
+def test_a_bar_on_a_terminal_shows_the_load_steps(tmp_path, capsys, monkeypatch):
+    """issue 28, item 11: mmd (about a minute at --steps 100000) showed no progress. On a
+    terminal a tqdm bar over every laminate's load steps shows which laminate runs; a pipe or a
+    log gets none, and the curves are damage_curve's."""
+    import io
+    import sys
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+
+    eps_c = mmd.critical_strain(PARAMS)
+    temperature, misfit = mmd.strain_history(eps_c, 3.0, 200, 800.0)
+    laminates = [(0.1, mmd.OuterPlies(lam=1.0)), (0.3, mmd.OuterPlies(t2_mm=0.2))]
+    screen = Terminal()
+    curves = mmd.damage_curves(PARAMS, laminates, temperature, misfit, progress_file=screen)
+    shown = screen.getvalue()
+    assert shown.startswith("\rmmd:") and "t = 0.1 mm, lambda=1" in shown
+    assert "t = 0.3 mm, t2=0.2mm" in shown
+    assert "/402 [" in shown    # every step of both laminates
+    alone = mmd.damage_curve(PARAMS, 0.3, mmd.OuterPlies(t2_mm=0.2), temperature, misfit)
+    assert np.array_equal(curves[1].nseg_t_over_l, alone.nseg_t_over_l) and curves[1].t_mm == 0.3
+    pipe = io.StringIO()
+    mmd.damage_curves(PARAMS, laminates, temperature, misfit, progress_file=pipe)
+    assert pipe.getvalue() == ""
+    monkeypatch.setattr(sys, "stderr", Terminal())    # the command's bar is on stderr
+    assert cli.main(["mmd", "--thickness", "0.2", "--steps", "100"]) == 0
+    assert "/101 [" in sys.stderr.getvalue()
+    assert "lambda=1             0.2" in capsys.readouterr().out
+
+
 @pytest.mark.parametrize("arguments, message", [
     (["--x", "temperature"], "need --curve"),
     (["--temperature", "390"], "T > 400 K"),

@@ -10,6 +10,7 @@ import importlib.resources
 import json
 import math
 import pathlib
+import sys
 
 import numpy as np
 from scipy.optimize import brentq
@@ -235,8 +236,10 @@ class Curve:
         return float(self.nseg_t_over_l[self.first_delamination])
 
 
-def damage_curve(params, t_mm, outer, temperature, misfit, g_mc=None, g_dc=None):
-    """Run the MMD analysis of the laminate of 90° ply thickness t_mm along the load history."""
+def damage_curve(params, t_mm, outer, temperature, misfit, g_mc=None, g_dc=None,
+                 progress=None):
+    """Run the MMD analysis of the laminate of 90° ply thickness t_mm along the load history;
+    progress(1), if given, after each load step."""
     if not t_mm > 0:
         raise InputError(f"ply thickness must be positive, not {t_mm} mm")
     g_mc = params["G_mc_J_per_m2"] if g_mc is None else g_mc
@@ -262,10 +265,29 @@ def damage_curve(params, t_mm, outer, temperature, misfit, g_mc=None, g_dc=None)
         columns["gm"].append(float(nairn.microcrack_err(sigma1, t1, coeffs, L)) / g_mc)
         columns["gd"].append(float(nairn.delamination_err(sigma1, t1, coeffs, L)) / g_dc
                              if damage.cracked else 0.0)
+        if progress is not None:
+            progress(1)
     arrays = {k: np.array(v) for k, v in columns.items()}
     return Curve(t_mm, outer, np.asarray(temperature), np.asarray(misfit), arrays["nseg"],
                  arrays["segment"], arrays["delaminated"], arrays["gm"], arrays["gd"],
                  first_crack, first_delamination)
+
+
+def damage_curves(params, laminates, temperature, misfit, g_mc=None, progress_file=None):
+    """damage_curve of each (t_mm, OuterPlies) of `laminates` along one load history, with a
+    progress bar over all their load steps (the longest, 100000 steps for the paper's five
+    thicknesses, takes about a minute) on progress_file (default stderr) when that is a
+    terminal."""
+    from tqdm import tqdm
+
+    curves = []
+    with tqdm(total=len(laminates) * len(misfit), desc="mmd", unit="step", leave=False,
+              disable=None, file=progress_file or sys.stderr, dynamic_ncols=True) as bar:
+        for t_mm, outer in laminates:
+            bar.set_postfix_str(f"t = {t_mm:g} mm, {outer.name}")
+            curves.append(damage_curve(params, t_mm, outer, temperature, misfit, g_mc,
+                                       progress=bar.update))
+    return curves
 
 
 def initiation_misfit(plies, lam, t1, g_mc):
