@@ -321,7 +321,7 @@ void BondSpringWeibull::update_rest_lengths()
 
 /* ---------------------------------------------------------------------- */
 
-double BondSpringWeibull::threshold(int spring_type, tagint tag1, tagint tag2) const
+double BondSpringWeibull::threshold(int spring_type, std::int64_t tag1, std::int64_t tag2) const
 {
   return pyrocrack::spring_threshold(seed, spring_type, tag1, tag2, f0[spring_type],
                                      weibull_m[spring_type]);
@@ -675,6 +675,10 @@ void *BondSpringWeibull::extract(const char *str, int &dim)
   if (strcmp(str, "omega_max") == 0) {
     dim = 0;
     return omega_max > 0.0 ? (void *) &omega_max : nullptr;
+  }
+  if (strcmp(str, "spring_lattice") == 0) {
+    dim = 0;
+    return static_cast<pyrocrack::SpringLattice *>(this);
   }
   dim = 1;
   if (strcmp(str, "eps") == 0) return (void *) eps;

@@ -34,13 +34,14 @@ BondStyle(spring/weibull,BondSpringWeibull);
 
 #include "bond.h"
 
+#include "pyrocrack_spring_lattice.h"
 #include "pyrocrack_weibull.h"
 
 #include <cstdint>
 
 namespace LAMMPS_NS {
 
-class BondSpringWeibull : public Bond {
+class BondSpringWeibull : public Bond, public pyrocrack::SpringLattice {
  public:
   enum Law { UNSET = 0, SPRING = 1, CONTACT = 2 };
 
@@ -63,26 +64,21 @@ class BondSpringWeibull : public Bond {
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
 
-  // --- queries for other styles (compute crack/cluster); type indices are 1..nbondtypes
-  bool is_spring(int type) const { return law_of[type] == SPRING; }
-  // the broken (contact) type a spring type turns into
-  int broken_type_of(int spring_type) const { return broken_type[spring_type]; }
-  // the spring type a broken type came from, 0 if no spring breaks into it
-  int spring_type_of(int broken) const { return spring_of_broken[broken]; }
-  // current stress-free rest length l0 of a spring type
-  double rest_length(int spring_type) const { return l0[spring_type]; }
-  // Weibull threshold F_d of the spring of this type between these two atoms
-  double threshold(int spring_type, tagint tag1, tagint tag2) const;
-  // lattice spacing r0 and stiffness k of a spring type
-  double lattice_spacing(int spring_type) const { return r0[spring_type]; }
-  double spring_stiffness(int spring_type) const { return k[spring_type]; }
-  // tension (positive when pulling) of a bond of this type at length r: the spring law, or the
-  // repulsive-only contact law
-  double tension(int type, double r) const;
-  // the largest force scale k r0 (kc d) of any type: what one bond's force stays well below
-  double force_scale() const;
-  // the whole law of a bond type, for solvers that evaluate it themselves (run_style quasistatic)
-  pyrocrack::BondLaw law(int type) const;
+  // --- pyrocrack::SpringLattice, offered through extract("spring_lattice"): what other styles
+  // (compute crack/cluster, compute ply/load, run_style quasistatic) ask
+  bool is_spring(int type) const override { return law_of[type] == SPRING; }
+  int broken_type_of(int spring_type) const override { return broken_type[spring_type]; }
+  int spring_type_of(int broken) const override { return spring_of_broken[broken]; }
+  double rest_length(int spring_type) const override { return l0[spring_type]; }
+  double lattice_spacing(int spring_type) const override { return r0[spring_type]; }
+  double spring_stiffness(int spring_type) const override { return k[spring_type]; }
+  // the spring law, or the repulsive-only contact law
+  double tension(int type, double r) const override;
+  // the largest force scale k r0 (kc d) of any type
+  double force_scale() const override;
+  pyrocrack::BondLaw law(int type) const override;
+  // the Weibull threshold F_d
+  double threshold(int spring_type, std::int64_t tag1, std::int64_t tag2) const override;
 
  protected:
   std::uint64_t seed;

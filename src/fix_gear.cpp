@@ -26,7 +26,6 @@
 
 #include "atom.h"
 #include "bond.h"
-#include "bond_hybrid.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -39,6 +38,7 @@
 #include "modify.h"
 #include "neighbor.h"
 #include "output.h"
+#include "pyrocrack_bond_styles.h"
 #include "update.h"
 
 #include <algorithm>
@@ -287,13 +287,8 @@ double FixGear::damping_ratio(double omega) const
 // asked); 0 when none does
 double FixGear::bonds_omega_max() const
 {
-  std::vector<Bond *> styles;
-  if (auto *hybrid = dynamic_cast<BondHybrid *>(force->bond))
-    styles.assign(hybrid->styles, hybrid->styles + hybrid->nstyles);
-  else if (force->bond)
-    styles.push_back(force->bond);
   double most = 0.0;
-  for (Bond *style : styles) {
+  for (Bond *style : pyrocrack::bond_styles(force)) {
     int dim = -1;
     const auto *omega = static_cast<double *>(style->extract("omega_max", dim));
     if (omega && dim == 0 && *omega > most) most = *omega;

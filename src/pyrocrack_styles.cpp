@@ -21,6 +21,7 @@
 
 #include "bond_spring_weibull.h"
 #include "compute_crack_cluster.h"
+#include "compute_ply_load.h"
 #include "fix_gear.h"
 #include "quasistatic.h"
 
@@ -46,5 +47,10 @@ void *pyrocrack_create_run_quasistatic(void *lmp, int narg, char **arg)
 void *pyrocrack_create_compute_crack_cluster(void *lmp, int narg, char **arg)
 {
   return new ComputeCrackCluster(static_cast<LAMMPS *>(lmp), narg, arg);
+}
+
+void *pyrocrack_create_compute_ply_load(void *lmp, int narg, char **arg)
+{
+  return new ComputePlyLoad(static_cast<LAMMPS *>(lmp), narg, arg);
 }
 }

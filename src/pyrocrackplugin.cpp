@@ -122,4 +122,11 @@ extern "C" void lammpsplugin_init(void *lmp_ptr, void *handle, void *regfunc)
   plugin.creator.v2 =
       (lammpsplugin_factory2 *) creator(lmp, styles, "pyrocrack_create_compute_crack_cluster");
   (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "compute";
+  plugin.name = "ply/load";
+  plugin.info = "PYROCRACK load profile of the ply, segmentation by relief and delamination";
+  plugin.creator.v2 =
+      (lammpsplugin_factory2 *) creator(lmp, styles, "pyrocrack_create_compute_ply_load");
+  (*register_plugin)(&plugin, lmp);
 }

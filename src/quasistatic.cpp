@@ -18,7 +18,7 @@
 #include "quasistatic.h"
 
 #include "atom.h"
-#include "bond_spring_weibull.h"
+#include "bond.h"
 #include "citeme.h"
 #include "comm.h"
 #include "domain.h"
@@ -116,9 +116,16 @@ void Quasistatic::init()
                "not {}: run samples side by side with -partition or pyrocrack ensemble",
                comm->nprocs);
   if (domain->dimension != 2) error->all(FLERR, "run_style quasistatic needs a 2d system");
-  springs = dynamic_cast<BondSpringWeibull *>(force->bond);
-  if (!springs)
-    error->all(FLERR, "run_style quasistatic needs bond_style spring/weibull, not {}",
+  // every bond is the solver's: the bond style itself (not a sub-style of hybrid) must offer
+  // its springs' laws
+  int dim = -1;
+  springs = force->bond
+      ? static_cast<pyrocrack::SpringLattice *>(force->bond->extract("spring_lattice", dim))
+      : nullptr;
+  if (!springs || dim != 0)
+    error->all(FLERR,
+               "run_style quasistatic needs a bond style that offers its springs' laws "
+               "(bond_style spring/weibull), not {}",
                force->bond_style ? force->bond_style : "none");
   if (force->pair && strcmp(force->pair_style, "zero") != 0)
     error->all(FLERR,

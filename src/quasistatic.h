@@ -33,6 +33,8 @@ IntegrateStyle(quasistatic,Quasistatic);
 
 #include "integrate.h"
 
+#include "pyrocrack_spring_lattice.h"
+
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -66,7 +68,7 @@ class Quasistatic : public Integrate {
   std::vector<int> end_of_step_every;    // the intervals of the fixes that act at a step's end
   double force_tolerance, load_tolerance;
 
-  class BondSpringWeibull *springs;
+  pyrocrack::SpringLattice *springs;
   std::unique_ptr<pyrocrack::quasistatic::CholmodFactorisation> factor;
   std::unique_ptr<pyrocrack::quasistatic::Solver> solver;
   std::vector<tagint> atom_tag;      // per scene atom

@@ -1,7 +1,8 @@
-// compute crack/cluster through the LAMMPS C++ API: the area balance of an undamaged lattice,
-// agreement with the bond style's broken springs after a shrinkage run, recomputation after the
-// configuration changes, the output kinds, and the error messages. Crack patterns against the
-// Python reference at 1, 2 and 4 ranks: unittest/mpi/test_crack_cluster_ranks.py.
+// compute crack/cluster and compute ply/load through the LAMMPS C++ API: the area balance of an
+// undamaged lattice, agreement with the bond style's broken springs after a shrinkage run,
+// recomputation after the configuration changes, the output kinds, and the error messages. Crack
+// patterns against the Python reference at 1, 2 and 4 ranks:
+// unittest/mpi/test_crack_cluster_ranks.py.
 #include "lammps_test.h"
 
 #include "compute.h"
@@ -70,17 +71,17 @@ TEST_F(ComputeCrackClusterTest, UndamagedStressFreeLatticeHasNoPorosity)
   EXPECT_NEAR(out(9), 12.0 * 7 * ROW, 1e-9);
   EXPECT_NEAR(out(10), out(9), 1e-9);
   EXPECT_NEAR(out(13), 0.0, 1e-12);
-  EXPECT_NEAR(out(21), 7 * ROW, 1e-12);
-  EXPECT_DOUBLE_EQ(out(22), 12.0);
+  EXPECT_NEAR(out(17), 7 * ROW, 1e-12);
+  EXPECT_DOUBLE_EQ(out(18), 12.0);
 
   lattice(false);
   analyse("top top bottom bottom left left right right");
   EXPECT_DOUBLE_EQ(out(1), 11 * 8 + 7 * 23);
   EXPECT_NEAR(out(9), 11.0 * 7 * ROW, 1e-9);
   EXPECT_NEAR(out(10), out(9), 1e-9);
-  EXPECT_NEAR(out(22), 11.0, 1e-12);
-  EXPECT_DOUBLE_EQ(out(23), 1.0);    // one piece of intact network
-  EXPECT_DOUBLE_EQ(out(24), 1.0);    // that holds the top and the bottom row
+  EXPECT_NEAR(out(18), 11.0, 1e-12);
+  EXPECT_DOUBLE_EQ(out(19), 1.0);    // one piece of intact network
+  EXPECT_DOUBLE_EQ(out(20), 1.0);    // that holds the top and the bottom row
 }
 
 // the strict check: pulling the east half away breaks every spring across x = 5.7 and splits
@@ -97,22 +98,22 @@ TEST_F(ComputeCrackClusterTest, NetworkPiecesCountSegmentsOfTheIntactNetwork)
     command("displace_atoms pulled move 0.3 0 0 units box");
     command("run 1 post no");
     analyse("top top bottom bottom left left right right");
-    // element 28: the cluster rule's count (element 6 is the count by relief, which needs a
+    // element 6: the cluster rule's count (the count by relief, compute ply/load's, needs a
     // matrix shrinkage to relieve; tested in mpi/test_segmentation_patterns.py)
     if (bottom_holds) {
-      EXPECT_DOUBLE_EQ(out(28), 0.0);
-      EXPECT_DOUBLE_EQ(out(23), 1.0);
-      EXPECT_DOUBLE_EQ(out(24), 1.0);
+      EXPECT_DOUBLE_EQ(out(6), 0.0);
+      EXPECT_DOUBLE_EQ(out(19), 1.0);
+      EXPECT_DOUBLE_EQ(out(20), 1.0);
       command("compute paper all crack/cluster top top bottom bottom left left right right "
               "span reach");
       command("run 0 post no");
-      EXPECT_DOUBLE_EQ(evaluate("c_paper[28]"), 1.0);
-      EXPECT_DOUBLE_EQ(evaluate("c_paper[23]"), 1.0);
+      EXPECT_DOUBLE_EQ(evaluate("c_paper[6]"), 1.0);
+      EXPECT_DOUBLE_EQ(evaluate("c_paper[19]"), 1.0);
     } else {
       EXPECT_DOUBLE_EQ(out(2), 8.0 + 7.0);    // a horizontal spring per row, a diagonal per band
-      EXPECT_DOUBLE_EQ(out(28), 1.0);
-      EXPECT_DOUBLE_EQ(out(23), 2.0);
-      EXPECT_DOUBLE_EQ(out(24), 2.0);
+      EXPECT_DOUBLE_EQ(out(6), 1.0);
+      EXPECT_DOUBLE_EQ(out(19), 2.0);
+      EXPECT_DOUBLE_EQ(out(20), 2.0);
     }
   }
 }
@@ -165,7 +166,10 @@ TEST_F(ComputeCrackClusterTest, WorksUnderBondStyleHybrid)
   EXPECT_DOUBLE_EQ(out(1), 11 * 8 + 7 * 23 - (11 + 11 + 23));
   EXPECT_DOUBLE_EQ(out(2), 6.0 + 6.0);
   EXPECT_DOUBLE_EQ(out(4), 1.0);
-  EXPECT_DOUBLE_EQ(out(28), 0.0);
+  EXPECT_DOUBLE_EQ(out(6), 0.0);
+  command("compute pl all ply/load top top bottom bottom left left right right");
+  command("run 0 post no");
+  EXPECT_NEAR(element("pl", 13), out(17), 1e-12);    // the same ply: the same thickness
 }
 
 TEST_F(ComputeCrackClusterTest, RecomputedWhenTheConfigurationChanges)
@@ -176,7 +180,7 @@ TEST_F(ComputeCrackClusterTest, RecomputedWhenTheConfigurationChanges)
   command("displace_atoms top move 0 0.5 0 units box");
   command("run 0 post no");
   EXPECT_NEAR(out(9) - area, 0.5 * 12.0, 1e-9);
-  EXPECT_NEAR(out(21), 7 * ROW + 0.5, 1e-12);
+  EXPECT_NEAR(out(17), 7 * ROW + 0.5, 1e-12);
 }
 
 // The compute keeps its working storage between analyses: after the lattice changed (springs
@@ -194,18 +198,26 @@ TEST_F(ComputeCrackClusterTest, ReusedStorageGivesWhatAFreshComputeGives)
     run 1 post no
     region hole block 1.5 4.6 0.5 2.8 INF INF units box
   )");
+  command("compute load all ply/load " + options);
+  command("run 0 post no");
   for (const char *change : {"", "delete_atoms region hole bond yes"}) {
     command(change);
     command("compute fresh all crack/cluster " + options);
+    command("compute fresh_load all ply/load " + options);
     command("run 0 post no");
     EXPECT_GT(out(2), 0.0);    // broken springs
-    for (int n = 1; n <= 32; ++n) {
-      const double reused = out(n), fresh = element("fresh", n);
-      // the same, or both undefined (the spacing without two cracks is NaN)
-      EXPECT_TRUE(reused == fresh || (std::isnan(reused) && std::isnan(fresh)))
-          << "element " << n << change << ": " << reused << " against " << fresh;
+    for (const auto &pair : {std::pair<std::string, std::string>{"cc", "fresh"},
+                             std::pair<std::string, std::string>{"load", "fresh_load"}}) {
+      const int size = lmp->modify->get_compute_by_id(pair.first)->size_vector;
+      for (int n = 1; n <= size; ++n) {
+        const double reused = element(pair.first, n), fresh = element(pair.second, n);
+        // the same, or both undefined (the spacing without two cracks is NaN)
+        EXPECT_TRUE(reused == fresh || (std::isnan(reused) && std::isnan(fresh)))
+            << pair.first << " element " << n << change << ": " << reused << " against " << fresh;
+      }
     }
     command("uncompute fresh");
+    command("uncompute fresh_load");
   }
 }
 
@@ -216,22 +228,35 @@ TEST_F(ComputeCrackClusterTest, OutputKindsAndUserLengths)
   Compute *cc = lmp->modify->get_compute_by_id("cc");
   ASSERT_NE(cc, nullptr);
   EXPECT_EQ(cc->vector_flag, 1);
-  EXPECT_EQ(cc->size_vector, 33);
+  EXPECT_EQ(cc->size_vector, 20);
   EXPECT_EQ(cc->extvector, 0);
-  EXPECT_EQ(cc->array_flag, 1);    // the profile along x: 12 bins of the 12-spacing periodic box
-  EXPECT_EQ(cc->size_array_rows, 12);
-  EXPECT_EQ(cc->size_array_cols, 6);
-  EXPECT_EQ(cc->extarray, 0);
-  EXPECT_NEAR(evaluate("c_cc[3][1]"), -0.01 + 2.5, 1e-12);    // the third bin's centre
-  EXPECT_DOUBLE_EQ(evaluate("c_cc[3][2]"), 1.0);              // zero strain: undamaged and held
-  EXPECT_DOUBLE_EQ(evaluate("c_cc[3][4]"), 0.0);
-  EXPECT_DOUBLE_EQ(out(25), 1.0);
+  EXPECT_EQ(cc->array_flag, 0);
   EXPECT_EQ(cc->peratom_flag, 1);
   EXPECT_EQ(cc->size_peratom_cols, 0);
   EXPECT_EQ(cc->local_flag, 1);
   EXPECT_EQ(cc->size_local_cols, 8);
-  EXPECT_DOUBLE_EQ(out(21), 2.0);
-  EXPECT_DOUBLE_EQ(out(22), 48.0);
+  EXPECT_DOUBLE_EQ(out(17), 2.0);
+  EXPECT_DOUBLE_EQ(out(18), 48.0);
+
+  command("compute pl all ply/load top top bottom bottom thickness 2 length 48");
+  command("run 0 post no");
+  Compute *pl = lmp->modify->get_compute_by_id("pl");
+  ASSERT_NE(pl, nullptr);
+  EXPECT_EQ(pl->vector_flag, 1);
+  EXPECT_EQ(pl->size_vector, 14);
+  EXPECT_EQ(pl->extvector, 0);
+  EXPECT_EQ(pl->array_flag, 1);    // the profile along x: 12 bins of the 12-spacing periodic box
+  EXPECT_EQ(pl->size_array_rows, 12);
+  EXPECT_EQ(pl->size_array_cols, 6);
+  EXPECT_EQ(pl->extarray, 0);
+  EXPECT_EQ(pl->peratom_flag, 0);
+  EXPECT_EQ(pl->local_flag, 0);
+  EXPECT_NEAR(evaluate("c_pl[3][1]"), -0.01 + 2.5, 1e-12);    // the third bin's centre
+  EXPECT_DOUBLE_EQ(evaluate("c_pl[3][2]"), 1.0);              // zero strain: undamaged and held
+  EXPECT_DOUBLE_EQ(evaluate("c_pl[3][4]"), 0.0);
+  EXPECT_DOUBLE_EQ(element("pl", 1), 1.0);
+  EXPECT_DOUBLE_EQ(element("pl", 13), 2.0);
+  EXPECT_DOUBLE_EQ(element("pl", 14), 48.0);
 }
 
 TEST_F(ComputeCrackClusterTest, Errors)
@@ -255,23 +280,36 @@ TEST_F(ComputeCrackClusterTest, Errors)
                       "outside side left has no group");
   EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom outside 3"),
                       "outside needs one or more of top, bottom, left, right");
+  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom join square"),
+                      "Compute crack/cluster: join must be triangle or rhombus, not square");
+  // the profile's keywords are compute ply/load's (issue 28: the compute was split)
   EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom segmentation "
-                              "visible"),
-                      "segmentation must be relief or cluster, not visible");
-  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom bin -1"),
-                      "bin must be > 0");
-  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom relaxed 1.5"),
+                              "relief"),
+                      "Compute crack/cluster: unknown keyword segmentation");
+  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom bin 1"),
+                      "Compute crack/cluster: unknown keyword bin");
+  EXPECT_LAMMPS_ERROR(command("compute pl all ply/load top top bottom bottom span reach"),
+                      "Compute ply/load: unknown keyword span");
+  EXPECT_LAMMPS_ERROR(command("compute pl all ply/load top top bottom bottom bin -1"),
+                      "Compute ply/load: bin must be > 0");
+  EXPECT_LAMMPS_ERROR(command("compute pl all ply/load top top bottom bottom relaxed 1.5"),
                       "relaxed must be in .0, 1., not 1.5");
-  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom cut 0"),
+  EXPECT_LAMMPS_ERROR(command("compute pl all ply/load top top bottom bottom cut 0"),
                       "cut must be in .0, 1., not 0");
-  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom through maybe"),
+  EXPECT_LAMMPS_ERROR(command("compute pl all ply/load top top bottom bottom through maybe"),
                       "Expected boolean parameter instead of 'maybe'");
+  EXPECT_LAMMPS_ERROR(command("compute pl all ply/load top top bottom bottom incline 70"),
+                      "incline must be in .0, 60. degrees from the vertical, not 70");
+  EXPECT_LAMMPS_ERROR(command("compute pl all ply/load top top"),
+                      "Compute ply/load: needs the top and bottom groups");
+  EXPECT_LAMMPS_ERROR(command("compute pl all ply/load top top bottom top"),
+                      "Compute ply/load: sides top and bottom name the same group top");
   // issue 28: accepted in silence before (the notched deck then counted 3 cracks for 1)
   EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom top"),
                       "sides top and bottom name the same group top");
   EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom top bottom"),
                       "keyword top is given twice");
-  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom bin 1e9"),
+  EXPECT_LAMMPS_ERROR(command("compute pl all ply/load top top bottom bottom bin 1e9"),
                       "bin 1000000000 is wider than the box along x");
 
   command("compute cc all crack/cluster top top bottom bottom");
@@ -296,7 +334,8 @@ TEST_F(ComputeCrackClusterTest, Errors)
   EXPECT_LAMMPS_ERROR(command("run 0 post no"), "atoms of group top for side top are not in");
   command("uncompute cc");
   command("compute cc all crack/cluster top top bottom bottom left left right right matrix 2");
-  EXPECT_LAMMPS_ERROR(command("run 0 post no"), "bond type 2 is not a spring/weibull spring type");
+  EXPECT_LAMMPS_ERROR(command("run 0 post no"),
+                      "bond type 2 is not a spring type of bond style spring/weibull");
   command("uncompute cc");
   command("compute cc all crack/cluster top top bottom bottom left left right right interface 1 3");
   EXPECT_LAMMPS_ERROR(command("run 0 post no"), "no matrix spring types");
@@ -306,36 +345,43 @@ TEST_F(ComputeCrackClusterTest, Errors)
   command("compute cc all crack/cluster top top bottom bottom left left right right");
   EXPECT_LAMMPS_ERROR(command("run 0 post no"), "left and right groups need a non-periodic x");
   command("uncompute cc");
-  EXPECT_LAMMPS_ERROR(command("compute cc all crack/cluster top top bottom bottom stretch 0.01"),
+  EXPECT_LAMMPS_ERROR(command("compute pl all ply/load top top bottom bottom stretch 0.01"),
                       "stretch needs an equal-style variable .v_name., not 0.01");
-  command("compute cc all crack/cluster top top bottom bottom stretch v_nothing");
+  command("compute pl all ply/load top top bottom bottom stretch v_nothing");
   EXPECT_LAMMPS_ERROR(command("run 0 post no"), "variable nothing for stretch does not exist");
-  command("uncompute cc");
+  command("uncompute pl");
   // the issue's command: the type list after interface ends at stretch (it read "stretch" as a
   // type range before)
   command("variable held equal 0.0");
-  command("compute cc all crack/cluster matrix 1 stretch v_held interface 3 top top bottom bottom "
+  command("compute pl all ply/load matrix 1 stretch v_held interface 3 top top bottom bottom "
           "left left right right");
-  command("uncompute cc");
-  command("compute cc all crack/cluster interface 3 stretch v_held top top bottom bottom");
-  command("uncompute cc");
+  command("uncompute pl");
+  command("compute pl all ply/load interface 3 stretch v_held top top bottom bottom");
+  command("uncompute pl");
   command("variable given index 0.01");
-  command("compute cc all crack/cluster top top bottom bottom stretch v_given");
+  command("compute pl all ply/load top top bottom bottom stretch v_given");
   EXPECT_LAMMPS_ERROR(command("run 0 post no"), "variable given for stretch is not equal-style");
-  command("uncompute cc");
+  command("uncompute pl");
   command("variable torn equal -1.0");
-  command("compute cc all crack/cluster top top bottom bottom stretch v_torn");
-  command("thermo_style custom step c_cc[1]");
+  command("compute pl all ply/load top top bottom bottom stretch v_torn");
+  command("thermo_style custom step c_pl[1]");
   EXPECT_LAMMPS_ERROR(command("run 0 post no"),
                       "stretch variable torn is -1: it must be a finite strain > -1");
-  command("uncompute cc");
+  command("uncompute pl");
+  command("thermo_style one");
   command("bond_style harmonic");
   command("bond_coeff * 100 1.0");
-  command("compute cc all crack/cluster top top bottom bottom");
-  EXPECT_LAMMPS_ERROR(command("run 0 post no"), "requires bond_style spring/weibull");
-  command("uncompute cc");
+  for (const char *style : {"crack/cluster", "ply/load"}) {
+    command(fmt::format("compute c all {} top top bottom bottom", style));
+    EXPECT_LAMMPS_ERROR(command("run 0 post no"),
+                        fmt::format("Compute {}: requires a bond style that offers its springs "
+                                    ".bond_style spring/weibull, alone or in hybrid., not "
+                                    "harmonic",
+                                    style));
+    command("uncompute c");
+  }
   // defined before the springs' coefficients: their lattice spacing sets the bins
-  command("compute cc all crack/cluster top top bottom bottom");
+  command("compute pl all ply/load top top bottom bottom");
   command("bond_style spring/weibull seed 5");
   command("bond_coeff 1 spring 100 1 4 1.0 0.4 broken 2");
   command("bond_coeff 2 contact 100 0.5");

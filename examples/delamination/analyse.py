@@ -5,7 +5,7 @@ their ensemble means, the figures of docs/results.md and results.json.
 Per sample, from its thermo (every 100 steps):
 - onset of segmentation: the first crack counted by relief (Nseg >= 1);
 - saturation: the strain at which the ply carries at most 10 % of the undamaged ply's load;
-- onset of delamination: the first delamination (compute crack/cluster: a debond of the
+- onset of delamination: the first delamination (compute ply/load: a debond of the
   interface at least `delamination` ply thicknesses long beside a segmentation crack's foot);
 - the crack density there, against the one at saturation: the paper's "micro-delaminations
   usually start to occur when the crack density has already reached high values";

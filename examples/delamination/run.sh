@@ -4,7 +4,7 @@
 # (0.1 to 0.6: half to three times the matrix springs' F0 = 0.2; the deck's default is 0.3), its
 # Weibull modulus mi (4, 10) and its stiffness ki (25, 100, 400; the matrix springs' k = 100),
 # SEEDS (default 1-3) each, into runs/F0i<F0i>-mi<mi>-ki<ki>-ny<ny>; then analyse.py: the
-# delamination onset (the first delamination beside a segmentation crack, compute crack/cluster)
+# delamination onset (the first delamination beside a segmentation crack, compute ply/load)
 # against the segmentation saturation (the ply's load at most 10 %), the figure
 # docs/figures/delamination-onset.png and results.json. The interfaces at F0i 0.15 and 0.2 are
 # also rerun with the least delamination length at 0.25 t and 1 t (the definition's band; the

@@ -3,7 +3,7 @@ examples/segmentation/run.sh's samples (runs/m<m>-ny<ny>/seed-<n>), their ensemb
 figures of docs/results.md and results.json.
 
 Per sample and dump step (ten per run):
-- relief: the deck's Nseg (compute crack/cluster, segmentation relief, cuts up to 60 degrees
+- relief: the deck's Nseg (compute ply/load, cuts up to 60 degrees
   from the vertical; the crack numbers of its profile file), recounted from the dumps with the
   Python reference (disagreements are listed in results.json), with each threshold (relaxed,
   share, cut) at 0.25 and 0.75 for the band, along cuts up to 30 degrees and along vertical cuts

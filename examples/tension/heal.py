@@ -5,14 +5,14 @@ their types: intact or broken), so that only the topology differs:
 
 - all: every broken spring of the dump stays broken (the run's own damage);
 - cracks: only the broken matrix springs on the counted segmentation cracks (compute
-  crack/cluster by relief: the bins of each crack in the run's profile file, along the cut it was
+  ply/load by relief: the bins of each crack in the run's profile file, along the cut it was
   counted on, one bin of margin) stay broken, every other spring is intact;
 - cracks + rows: the counted cracks and every broken spring with a fibre in a boundary row;
 - none: nothing broken (the check: E/E0 = 1 but for the side bars' few per mille).
 
 The probe: the bars' x positions scaled by 1 + 1e-4 (the ply given the same affine guess),
-thresholds out of reach, relaxed by minimize cg; E/E0 is compute crack/cluster's mean axial
-stress (element 33) over E times the probe (E = 2k/sqrt(3)).
+thresholds out of reach, relaxed by minimize cg; E/E0 is compute ply/load's mean axial
+stress (element 12) over E times the probe (E = 2k/sqrt(3)).
 
 Usage: /usr/bin/python3 examples/tension/heal.py [runs] (writes heal.json beside this file)
 """
@@ -70,7 +70,8 @@ group left_all region left_column
 group left intersect ply left_all
 group right_all region right_column
 group right intersect ply right_all
-compute cracks ply crack/cluster matrix 1 interface 3 top top bottom bottom left left right right
+compute load ply ply/load matrix 1 interface 3 top top bottom bottom left left right right
+compute cracks ply crack/cluster matrix 1 top top bottom bottom left left right right
 fix hold_x beam setforce 0.0 NULL 0.0
 fix hold_bottom bottom_beam setforce NULL 0.0 NULL
 fix top_bar top_beam aveforce NULL 0.0 NULL
@@ -79,12 +80,12 @@ fix right_bar right_beam aveforce NULL 0.0 NULL
 fix 2d all enforce2d
 variable affine atom {probe}*x
 displace_atoms all move v_affine 0.0 0.0 units box
-thermo_style custom step pe fnorm c_cracks[33]
+thermo_style custom step pe fnorm c_load[12]
 thermo_modify norm no format float %.15g
 thermo 1000
 min_style cg
 minimize 0.0 1.0e-9 100000 1000000
-print "heal: stress $(c_cracks[33]:%.12g) broken $(c_cracks[2])"
+print "heal: stress $(c_load[12]:%.12g) broken $(c_cracks[2])"
 """
 
 

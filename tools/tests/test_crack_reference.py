@@ -38,7 +38,7 @@ def lattice(nx, ny, broken=(), beams=False):
 def analyse(atoms, bonds, ply, sides, l0=1.0, **kwargs):
     return ref.analyse(atoms, bonds, ply=ply, sides=sides, matrix={MATRIX}, interface={IFACE},
                        broken_of={MATRIX: BROKEN, IFACE: IFACE_BROKEN},
-                       rest_length={MATRIX: l0, IFACE: l0}, segmentation="cluster", **kwargs)
+                       rest_length={MATRIX: l0, IFACE: l0}, **kwargs)
 
 
 def vertical(ids, nx, ny, c):
@@ -67,12 +67,12 @@ def test_straight_crack_spans_and_is_open():
     _, atoms, bonds, ply, sides = lattice(nx, ny, vertical(ids, nx, ny, 3))
     out = analyse(atoms, bonds, ply, sides)
     v = out["vector"]
-    assert (v["nbroken"], v["ncracks"], v["nseg"], v["nopen"], v["largest"]) == (9, 1, 1, 1, 9)
+    assert (v["nbroken"], v["ncracks"], v["nseg_cluster"], v["nopen"], v["largest"]) == (9, 1, 1, 1, 9)
     maxtag = max(atoms)
     smallest = min((min(a, b) - 1) * maxtag + max(a, b) for a, b, *_ in out["local"])
     assert {row[2] for row in out["local"]} == {smallest}
     assert all(row[3] == 1.0 and row[4] == 1.0 for row in out["local"])
-    assert v["seg_density"] == pytest.approx(4 * ROW / 7)
+    assert v["seg_density_cluster"] == pytest.approx(4 * ROW / 7)
     # undeformed broken springs open no area; the balance puts nothing anywhere
     assert v["area_closed"] == 0.0 and v["area_open"] == pytest.approx(0.0, abs=1e-12)
 
@@ -82,8 +82,8 @@ def test_parallel_cracks_one_spacing_apart_stay_two():
     ids = lattice(nx, ny)[0]
     _, atoms, bonds, ply, sides = lattice(nx, ny, vertical(ids, nx, ny, 3) + vertical(ids, nx, ny, 4))
     v = analyse(atoms, bonds, ply, sides)["vector"]
-    assert (v["ncracks"], v["nseg"]) == (2, 2)
-    assert v["spacing"] == pytest.approx(1.0 / (4 * ROW))
+    assert (v["ncracks"], v["nseg_cluster"]) == (2, 2)
+    assert v["spacing_cluster"] == pytest.approx(1.0 / (4 * ROW))
 
 
 def test_a_shared_node_is_not_a_shared_triangle():

@@ -1,4 +1,4 @@
-"""compute crack/cluster against the Python reference
+"""compute crack/cluster and compute ply/load against the Python reference
 (tools/pyrocrack/analysis/crack_reference.py) at 1, 2 and 4 ranks: every global, local and
 per-atom output, on lattices with spanning straight and zig-zag cracks, parallel cracks one
 spacing apart, micro-cracks, cracks touching one side,
@@ -32,15 +32,16 @@ bond_coeff 3 spring 100 1e9 4 {r0} {rcore} broken 6
 bond_coeff 4*6 contact 100 0.6
 comm_modify cutoff 3.0
 {groups}
-compute cc ply crack/cluster {options}
-thermo_style custom step c_cc[*]
+compute cc ply crack/cluster {options} {crack_options}
+compute pl ply ply/load {options}
+thermo_style custom step c_cc[*] c_pl[*]
 thermo_modify format float %.17g
 # c_cc[*] in a dump local would expand to the global array's 6 columns (LAMMPS prefers it)
 dump dl all local 1 local.dump c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] c_cc[6] c_cc[7] c_cc[8]
 dump_modify dl format float %.17g
 dump da all custom 1 atoms.dump id c_cc
 dump_modify da format float %.17g
-fix profile all ave/time 1 1 1 c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] c_cc[6] mode vector &
+fix profile all ave/time 1 1 1 c_pl[1] c_pl[2] c_pl[3] c_pl[4] c_pl[5] c_pl[6] mode vector &
   file profile.txt format " %.17g"
 run 0
 """
@@ -96,13 +97,15 @@ def scene_periodic(rng):
     return lat
 
 
-def run_case(name, lat, nprocs, grid, options, newton_bond="on"):
+def run_case(name, lat, nprocs, grid, options, newton_bond="on", crack_options=""):
+    """Both computes with the shared `options`, compute crack/cluster with its own as well."""
     workdir = pathlib.Path(name)
     workdir.mkdir(exist_ok=True)
     lat.write_data(workdir / "lattice.data", random.Random(name))
     deck = DECK.format(xboundary="p" if lat.periodic else "f", newton_bond=newton_bond, grid=grid,
                        data="lattice.data", r0=R0, rcore=RCORE, eps_matrix=EPS[MATRIX],
-                       eps_interface=EPS[INTERFACE], groups=lat.group_commands(), options=options)
+                       eps_interface=EPS[INTERFACE], groups=lat.group_commands(), options=options,
+                       crack_options=crack_options)
     log = harness.run_lmp(deck, nprocs, workdir)
     lines = log.splitlines()
     header = next(n for n, line in enumerate(lines) if line.split()[:1] == ["Step"])
@@ -129,10 +132,11 @@ def reference(lat, data_path, matrix, interface, **kwargs):
 
 def compare(check, name, got, want):
     vector, local, peratom, profile = got
-    check(len(vector) == len(ref.VECTOR), f"{name}: global vector has {len(ref.VECTOR)} entries")
-    bad = [f"{k}={v!r} (reference {want['vector'][k]!r})" for k, v in zip(ref.VECTOR, vector)
+    names = ref.CRACKS + ref.LOAD
+    check(len(vector) == len(names), f"{name}: the global vectors have {len(names)} entries")
+    bad = [f"{k}={v!r} (reference {want['vector'][k]!r})" for k, v in zip(names, vector)
            if not close(v, want["vector"][k])]
-    check(not bad, f"{name}: global vector equals the reference " + " ".join(bad))
+    check(not bad, f"{name}: global vectors equal the reference " + " ".join(bad))
     check(len(local) == len(want["local"]), f"{name}: {len(local)} local rows, reference "
           f"{len(want['local'])}")
     exact = all(g[:5] == w[:5] for g, w in zip(local, want["local"]))
@@ -152,7 +156,7 @@ def identical(check, name, got, first):
         all(a == b or (math.isnan(a) and math.isnan(b)) for a, b in zip(g, w))
         for g, w in zip(got[3], first[3])), f"{name}: the profile has the same bits as on 1 rank")
     for entry in ("load", "nseg_relief", "relieved"):
-        k = ref.VECTOR.index(entry)
+        k = len(ref.CRACKS) + ref.LOAD.index(entry)
         check(got[0][k] == first[0][k], f"{name}: {entry} has the same bits as on 1 rank")
 
 
@@ -177,8 +181,8 @@ def test_crack_cluster_equals_the_reference_at_1_2_4_ranks(check):
     compare(check, "open_newton_off", got, want)
 
     options = ("matrix 1 interface 2 top gtop bottom gbottom left gleft right gright "
-               "outside top bottom thickness 9 length 40")
-    got = run_case("open_options", lat, 2, "2 1 1", options)
+               "thickness 9 length 40")
+    got = run_case("open_options", lat, 2, "2 1 1", options, crack_options="outside top bottom")
     compare(check, "open_options", got, reference(lat, "open_options/lattice.data", matrix={MATRIX},
                                            interface={INTERFACE}, outside={"top", "bottom"},
                                            thickness=9.0, length=40.0))
@@ -196,11 +200,10 @@ def test_crack_cluster_equals_the_reference_at_1_2_4_ranks(check):
 
     # the paper's rules on a pattern with bridged cracks, ladders and damage along the interfaces
     lat = scene_bridged(random.Random(7))
-    options = ("interface 2 3 top gtop bottom gbottom left gleft right gright "
-               "span reach join rhombus")
+    options = "interface 2 3 top gtop bottom gbottom left gleft right gright"
     for nprocs, grid in [(1, "* * 1"), (2, "2 1 1"), (4, "2 2 1"), (4, "4 1 1")]:
         name = f"paper_rules_np{nprocs}_{grid.replace(' ', '').replace('*', 'x')}"
-        got = run_case(name, lat, nprocs, grid, options)
+        got = run_case(name, lat, nprocs, grid, options, crack_options="span reach join rhombus")
         want = reference(lat, f"{name}/lattice.data", matrix={MATRIX},
                          interface={INTERFACE, SIDE_INTERFACE}, join="rhombus", span="reach")
         compare(check, name, got, want)

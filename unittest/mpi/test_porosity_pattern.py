@@ -38,7 +38,7 @@ comm_modify cutoff 3.0
 {groups}
 compute cc ply crack/cluster interface 2 3 top gtop bottom gbottom left gleft right gright
 compute area all reduce sum c_cc[6] inputs local
-thermo_style custom step c_cc[4] c_cc[5] c_cc[28] c_cc[9] c_cc[10] c_cc[11] c_cc[12] &
+thermo_style custom step c_cc[4] c_cc[5] c_cc[6] c_cc[9] c_cc[10] c_cc[11] c_cc[12] &
   c_cc[13] c_cc[14] c_cc[15] c_area
 thermo_modify format float %.17g norm no
 run 0 post no

@@ -297,7 +297,7 @@ def test_a_bundle_pressed_onto_a_contact_breaks_as_its_closed_form_says(tmp_path
 
 
 BAD = [
-    ("bond_style", "bond_style harmonic\nbond_coeff * 100.0 1.0\n", "needs bond_style spring/weibull"),
+    ("bond_style", "bond_style harmonic\nbond_coeff * 100.0 1.0\n", "needs a bond style that offers its springs' laws (bond_style spring/weibull), not harmonic"),
     ("group", "run_style quasistatic free nosuch\n", "group nosuch does not exist"),
     ("keyword", "run_style quasistatic free all wobble 1\n", "Unknown run_style quasistatic keyword: wobble"),
     ("integrator", "fix move all nve\n", "places the atoms itself: unfix move"),

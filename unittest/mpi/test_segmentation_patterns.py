@@ -1,4 +1,4 @@
-"""Segmentation by relief (compute crack/cluster's default) on hand-made crack patterns, each
+"""Segmentation by relief (compute ply/load) on hand-made crack patterns, each
 with a count that can be argued: a ply of 96 x 12 fibres on rigid bars (the flagship's
 constraints: bottom bar fixed, the others rigid in y only, every bar held in x), the matrix
 shrunk by eps, the springs unbreakable, the lattice relaxed by minimize. The profile and the
@@ -13,6 +13,9 @@ from crack_lattice import BROKEN, INTERFACE, MATRIX, SIDE_INTERFACE, Lattice
 from pyrocrack.analysis import crack_reference as ref
 from pyrocrack.analysis import ply_load
 from pyrocrack.analysis.quasistatic import Contact, Spring
+
+# the thermo row: compute crack/cluster's vector, then compute ply/load's (the reference's names)
+VECTOR = ref.CRACKS + ref.LOAD
 
 NX, NY = 120, 20
 EPS = 0.02
@@ -37,13 +40,12 @@ comm_modify cutoff 3.0
 {groups}
 {relax}
 compute cc ply crack/cluster interface 2 3 top gtop bottom gbottom left gleft right gright
-compute strict ply crack/cluster interface 2 3 top gtop bottom gbottom left gleft right gright &
-  segmentation cluster
-compute vertical ply crack/cluster interface 2 3 top gtop bottom gbottom left gleft right gright &
-  incline 0
-thermo_style custom step c_cc[*] c_strict[6] c_vertical[6]
+compute pl ply ply/load interface 2 3 top gtop bottom gbottom left gleft right gright {load}
+compute vertical ply ply/load interface 2 3 top gtop bottom gbottom left gleft right gright &
+  incline 0 {load}
+thermo_style custom step c_cc[*] c_pl[*] c_cc[6] c_vertical[2]
 thermo_modify format float %.17g
-fix profile all ave/time 1 1 1 c_cc[1] c_cc[2] c_cc[3] c_cc[4] c_cc[5] c_cc[6] mode vector &
+fix profile all ave/time 1 1 1 c_pl[1] c_pl[2] c_pl[3] c_pl[4] c_pl[5] c_pl[6] mode vector &
   file profile.txt format " %.17g"
 fix profile_vertical all ave/time 1 1 1 c_vertical[1] c_vertical[2] c_vertical[3] c_vertical[4] &
   c_vertical[5] c_vertical[6] mode vector file profile_vertical.txt format " %.17g"
@@ -174,9 +176,8 @@ def run(workdir, lat, nprocs=1, grid="* * 1", data=None, stretch=0.0):
         relax = (f"variable held equal {stretch!r}\nvariable affine atom v_held*x\n"
                  "displace_atoms all move v_affine 0.0 0.0 units box\n" + relax)
     deck = RELAX.format(grid=grid, data=data, r0=R0, rcore=RCORE, eps=0.0 if stretch else EPS,
-                        groups=bar_groups(lat), relax=relax)
-    if stretch:
-        deck = deck.replace("left gleft right gright", "left gleft right gright stretch v_held")
+                        groups=bar_groups(lat), relax=relax,
+                        load="stretch v_held" if stretch else "")
     values = last_thermo(harness.run_lmp(deck, nprocs, workdir))
     return values, read_profile(workdir / "profile.txt"), read_profile(workdir /
                                                                         "profile_vertical.txt")
@@ -208,7 +209,7 @@ def close(a, b, tol=1e-9):
 
 
 def test_hand_made_patterns_have_their_counts(check):
-    nseg, load = ref.VECTOR.index("nseg"), ref.VECTOR.index("load")
+    nseg, load = VECTOR.index("nseg_relief"), VECTOR.index("load")
     for name, (lat, want) in patterns().items():
         want_inclined, want_vertical = want if isinstance(want, tuple) else (want, want)
         folder = name.replace(" ", "_").replace(",", "").replace("%", "pc")
@@ -222,9 +223,9 @@ def test_hand_made_patterns_have_their_counts(check):
             expected = reference(folder, lat, incline)
             v = expected["vector"]
             count = values[nseg] if incline else values[-1]
-            check(close(values[load], v["load"], 1e-7) and count == v["nseg"],
+            check(close(values[load], v["load"], 1e-7) and count == v["nseg_relief"],
                   f"{name}{what}: load {values[load]:.9f} and count equal the reference "
-                  f"({v['load']:.9f}, {v['nseg']})")
+                  f"({v['load']:.9f}, {v['nseg_relief']})")
             same = all(all(close(a, b, 1e-6) for a, b in zip(g, w))
                        for g, w in zip(got, expected["array"]))
             check(same and len(got) == len(expected["array"]),
@@ -272,7 +273,7 @@ def test_undamaged_ply_carries_the_undamaged_load(check):
     lat, workdir, groups = periodic_ply("undamaged_periodic")
     deck = RELAX.format(grid="* * 1", data="lattice.data", r0=R0, rcore=RCORE, eps=EPS,
                         groups=groups, relax=MINIMIZE.replace("fix left_bar", "#").replace(
-                            "fix right_bar", "#"))
+                            "fix right_bar", "#"), load="")
     deck = deck.replace("boundary f f p", "boundary p f p").replace(
         "left gleft right gright", "")
     harness.run_lmp(deck, 1, workdir)
@@ -292,8 +293,8 @@ def test_patterns_under_tension_have_the_counts_of_the_shrinkage(check):
     linear elasticity the two differ by the free shrinkage, a stress-free field; only the side
     bars, which the shrinkage would shorten in y, see a difference): the same counts, and the
     compute equals the reference with its stretch."""
-    nseg, load = ref.VECTOR.index("nseg"), ref.VECTOR.index("load")
-    stress = ref.VECTOR.index("stress")
+    nseg, load = VECTOR.index("nseg_relief"), VECTOR.index("load")
+    stress = VECTOR.index("stress")
     chosen = ["undamaged", "through", "bridged by one spring",
               "two through-cracks half a thickness apart", "a crack through half the thickness",
               "diffuse damage, 15 % of the springs", "damage along the interface rows"]
@@ -305,26 +306,26 @@ def test_patterns_under_tension_have_the_counts_of_the_shrinkage(check):
         check(values[nseg] == want, f"tension, {name}: {values[nseg]:g} segmentation cracks by "
               f"relief (want {want}, as under shrinkage); load {values[load]:.4f}")
         v = reference(folder, lat, stretch=STRETCH)["vector"]
-        check(close(values[load], v["load"], 1e-7) and values[nseg] == v["nseg"] and
+        check(close(values[load], v["load"], 1e-7) and values[nseg] == v["nseg_relief"] and
               close(values[stress], v["stress"], 1e-7),
               f"tension, {name}: load {values[load]:.9f}, stress {values[stress]:.9g} and count "
-              f"equal the reference ({v['load']:.9f}, {v['stress']:.9g}, {v['nseg']})")
+              f"equal the reference ({v['load']:.9f}, {v['stress']:.9g}, {v['nseg_relief']})")
     assert not check.failures, "\n".join(check.failures)
 
 
 def test_stretched_periodic_ply_carries_E_times_its_strain(check):
     """Periodic in x, no side bars, no shrinkage, the box and every atom stretched by STRETCH
     along x: uniaxial stress. Each horizontal spring carries k r0 STRETCH and the diagonals rest
-    (nu = 1/3): n = 1, e = 0, and the mean axial stress (element 33) is E STRETCH with E =
+    (nu = 1/3): n = 1, e = 0, and the mean axial stress (compute ply/load's element 12) is E STRETCH with E =
     2k/sqrt(3) (docs/elastic.md)."""
     lat, workdir, groups = periodic_ply("stretched_periodic")
     relax = (f"variable held equal {STRETCH!r}\n"
              f"change_box all x scale {1.0 + STRETCH!r} remap units box\n" +
              MINIMIZE.replace("fix left_bar", "#").replace("fix right_bar", "#"))
     deck = RELAX.format(grid="* * 1", data="lattice.data", r0=R0, rcore=RCORE, eps=0.0,
-                        groups=groups, relax=relax)
+                        groups=groups, relax=relax, load="stretch v_held")
     deck = deck.replace("boundary f f p", "boundary p f p").replace(
-        "left gleft right gright", "stretch v_held")
+        "left gleft right gright", "")
     values = last_thermo(harness.run_lmp(deck, 1, workdir))
     profile = read_profile(workdir / "profile.txt")
     worst = max(abs(row[1] - 1.0) for row in profile)
@@ -332,8 +333,8 @@ def test_stretched_periodic_ply_carries_E_times_its_strain(check):
           f"periodic, stretched: n = 1 in every bin (worst {worst:.2g}) and e = 0")
     # the rows' load over their current height (the ply contracted by about nu STRETCH): NY
     # horizontal springs of k r0 STRETCH per bin, over NY times the measured row spacing
-    got = values[ref.VECTOR.index("stress")]
-    row_height = values[ref.VECTOR.index("thickness")] / (NY - 1)
+    got = values[VECTOR.index("stress")]
+    row_height = values[VECTOR.index("thickness")] / (NY - 1)
     exact = NY * 100.0 * R0 * STRETCH / (NY * row_height)
     check(abs(got / exact - 1.0) < 1e-9, f"periodic, stretched: stress {got:.12g} is the rows' "
           f"load over their height {exact:.12g}")
@@ -352,9 +353,9 @@ def test_same_bits_at_1_2_4_ranks(check):
     first = run("ranks_np1", lat, 1, "* * 1", data)
     for nprocs, grid in [(2, "2 1 1"), (4, "4 1 1"), (4, "2 2 1")]:
         got = run(f"ranks_np{nprocs}_{grid.replace(' ', '')}", lat, nprocs, grid, data)
-        exact = ["nbonds", "nbroken", "ncracks", "nseg", "nseg_relief", "nseg_cluster", "load",
+        exact = ["nbonds", "nbroken", "ncracks", "nseg_relief", "nseg_cluster", "load",
                  "relieved", "pieces", "segments"]
-        differ = [k for k in exact if got[0][ref.VECTOR.index(k)] != first[0][ref.VECTOR.index(k)]]
+        differ = [k for k in exact if got[0][VECTOR.index(k)] != first[0][VECTOR.index(k)]]
         if got[0][-1] != first[0][-1]:
             differ.append("the count along vertical cuts")
         check(not differ, f"{nprocs} ranks ({grid}): counts, load and relieved fraction have the "
@@ -395,15 +396,15 @@ def delamination_patterns():
 
 
 def test_delaminations_are_long_debonds_beside_a_crack(check):
-    ndelam = ref.VECTOR.index("ndelam")
+    ndelam = VECTOR.index("ndelam")
     for name, (lat, want, side) in delamination_patterns().items():
         folder = "delamination_" + name.replace(" ", "_").replace(",", "").replace("'", "")
         values, _, _ = run(folder, lat)
         v = reference(folder, lat)["vector"]
-        length = values[ref.VECTOR.index(f"delam_{side}_length")]
+        length = values[VECTOR.index(f"delam_{side}_length")]
         check(values[ndelam] == want, f"{name}: {values[ndelam]:g} delaminations (want {want}); "
               f"{side} length {length:.3g} = {length / THICKNESS:.2f} t")
-        fraction = values[ref.VECTOR.index("delaminated")]
+        fraction = values[VECTOR.index("delaminated")]
         check(values[ndelam] == v["ndelam"] and close(length, v[f"delam_{side}_length"])
               and close(fraction, v["delaminated"]),
               f"{name}: number, length and fraction equal the reference ({v['ndelam']}, "

@@ -14,13 +14,15 @@ from scipy.sparse.csgraph import connected_components
 from ..io import datafile, dump
 from . import ply_load
 
-# names of the global vector entries, in the compute's order
-VECTOR = ["nbonds", "nbroken", "fraction", "ncracks", "nopen", "nseg", "seg_density", "largest",
-          "area", "area0", "area_closed", "area_open", "porosity", "porosity_closed",
-          "porosity_open", "delam_top", "delam_top_length", "delam_bottom",
-          "delam_bottom_length", "spacing", "thickness", "length", "pieces", "segments",
-          "load", "nseg_relief", "seg_density_relief", "nseg_cluster", "seg_density_cluster",
-          "relieved", "ndelam", "delaminated", "stress"]
+# names of the global vector entries, in the order of compute crack/cluster and of compute
+# ply/load (thickness and length are in both)
+CRACKS = ["nbonds", "nbroken", "fraction", "ncracks", "nopen", "nseg_cluster",
+          "seg_density_cluster", "largest", "area", "area0", "area_closed", "area_open",
+          "porosity", "porosity_closed", "porosity_open", "spacing_cluster", "thickness",
+          "length", "pieces", "segments"]
+LOAD = ["load", "nseg_relief", "seg_density_relief", "spacing", "relieved", "delam_top",
+        "delam_top_length", "delam_bottom", "delam_bottom_length", "ndelam", "delaminated",
+        "stress", "thickness", "length"]
 ARRAY = ["x", "load", "carried", "strain", "crack", "incline"]
 LOCAL = ["atom1", "atom2", "crack", "segmentation", "open", "area", "xmid", "ymid"]
 SIDES = ("top", "bottom", "left", "right")
@@ -51,10 +53,10 @@ def read_dump_atoms(path):
 
 def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_length,
             outside=None, periodic=None, thickness=None, length=None, join="triangle",
-            span="inside", laws=None, eps=0.0, segmentation="relief", bin=None, relaxed=0.5,
+            span="inside", laws=None, eps=0.0, bin=None, relaxed=0.5,
             share=0.5, cut=0.5, box=None, incline=60.0, delamination=0.5, stretch=0.0,
             through=True):
-    """All outputs of compute crack/cluster for one configuration.
+    """All outputs of compute crack/cluster and compute ply/load for one configuration.
 
     atoms {id: (type, x, y)}; bonds [(type, a, b)]; ply: the compute group's atom IDs; sides
     {side: set of IDs} for top, bottom (and left, right unless periodic); matrix, interface: spring
@@ -67,10 +69,10 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     spring types) over the box's x bounds `box` (xlo, xhi; `periodic` when x is periodic), and
     from it the segmentation by relief (relaxed, share, cut, through; inclined cuts up to
     `incline` degrees from the vertical) and the delaminations beside its cracks (at least `delamination`
-    ply thicknesses long); `stretch` is the bars' x-strain (the compute's keyword); `segmentation`
-    (relief or cluster, the compute's keyword) picks which count is "nseg".
-    Returns {"vector": {name: value}, "local": rows sorted by atom IDs, "peratom": {id: crack},
-    "array": rows of the profile, as ARRAY}.
+    ply thicknesses long); `stretch` is the bars' x-strain (the compute's keyword). Without laws
+    the profile's outputs are NaN.
+    Returns {"vector": {name: value} (the names of CRACKS and LOAD), "local": rows sorted by atom
+    IDs, "peratom": {id: crack}, "array": rows of the profile, as ARRAY}.
     """
     outside = set(sides) if outside is None else set(outside)
     xlo, periodic_length = (periodic[0], periodic[1] - periodic[0]) if periodic else (0.0, None)
@@ -175,8 +177,6 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
 
     seg_x = sorted(comp_x[c] / comp_size[c] for c in seg)
     if laws is None:
-        if segmentation == "relief":
-            raise ValueError("segmentation relief needs the bond laws (laws=...)")
         array, relief_x, relieved, delaminated = [], [], math.nan, {"top": [], "bottom": []}
     else:
         array, relief_x, relieved, geometry = ply_profile(
@@ -186,26 +186,26 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
                                                      interface_broken, geometry, delamination * t)
                        for side in ("top", "bottom")}
     delam_length = {side: sum(d[2] for d in runs) for side, runs in delaminated.items()}
-    nseg = len(relief_x) if segmentation == "relief" else len(seg)
-    if segmentation == "relief":
-        seg_x = relief_x
-    # undefined (NaN) without two cracks (one if periodic), as the compute has it
-    if periodic_length:
-        spacing = l / nseg if nseg else math.nan
-    else:
-        spacing = (seg_x[-1] - seg_x[0]) / (nseg - 1) if nseg > 1 else math.nan
+
+    def spacing(xs):
+        """Undefined (NaN) without two cracks (one if periodic), as the computes have it."""
+        if periodic_length:
+            return l / len(xs) if xs else math.nan
+        return (xs[-1] - xs[0]) / (len(xs) - 1) if len(xs) > 1 else math.nan
+
     vector = {
         "nbonds": len(matrix_springs), "nbroken": len(cracks),
         "fraction": len(cracks) / len(matrix_springs) if matrix_springs else 0.0,
-        "ncracks": ncomp, "nopen": ncomp - len(closed), "nseg": nseg,
-        "seg_density": nseg * t / l, "largest": int(comp_size.max()) if ncomp else 0,
+        "ncracks": ncomp, "nopen": ncomp - len(closed), "nseg_cluster": len(seg),
+        "seg_density_cluster": len(seg) * t / l,
+        "largest": int(comp_size.max()) if ncomp else 0,
         "area": area, "area0": area0, "area_closed": area_closed, "area_open": area_open,
         "porosity": (area - area0) / area, "porosity_closed": area_closed / area,
-        "porosity_open": area_open / area,
+        "porosity_open": area_open / area, "spacing_cluster": spacing(seg_x) / t,
         "delam_top": interface_broken_count("top"), "delam_top_length": delam_length["top"],
         "delam_bottom": interface_broken_count("bottom"),
         "delam_bottom_length": delam_length["bottom"],
-        "spacing": spacing / t,
+        "spacing": spacing(relief_x) / t if array else math.nan,
         "thickness": t, "length": l,
     }
     vector["pieces"], vector["segments"] = network_pieces(ply, bonds, matrix, sides)
@@ -215,8 +215,6 @@ def analyse(atoms, bonds, *, ply, sides, matrix, interface, broken_of, rest_leng
     vector["load"] = carried / undamaged if undamaged > 0 else (1.0 if array else math.nan)
     vector["nseg_relief"] = len(relief_x) if array else math.nan
     vector["seg_density_relief"] = vector["nseg_relief"] * t / l
-    vector["nseg_cluster"] = len(seg)
-    vector["seg_density_cluster"] = len(seg) * t / l
     vector["relieved"] = relieved / len(in_ply) if in_ply else math.nan
     vector["ndelam"] = len(delaminated["top"]) + len(delaminated["bottom"])
     vector["delaminated"] = (delam_length["top"] + delam_length["bottom"]) / (2.0 * l)

@@ -1,5 +1,5 @@
 """The ply's load along x and the segmentation cracks that relieve it, from dumps: the
-independent reference of compute crack/cluster's `load` output and `segmentation load` count
+independent reference of compute ply/load's `load` output and its count by relief
 (docs/compute_crack_cluster.rst).
 
 N(x) is the x-force that the ply's matrix springs (intact springs and the contacts of broken
@@ -412,7 +412,7 @@ def crack_runs(rows):
 
 def read_profile(path):
     """{step: array of rows (x, load fraction, load, strain, crack number, incline)} of the
-    deck's profile file (fix ave/time mode vector of compute crack/cluster's array; files
+    deck's profile file (fix ave/time mode vector of compute ply/load's array; files
     written before the inclined cuts have 5 columns). A resumed run appends to it and repeats
     the steps after its restart file: the last block of a step is kept."""
     from .. import InputError

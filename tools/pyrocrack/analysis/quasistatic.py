@@ -935,7 +935,7 @@ def run_command(folder, out=None, atoms=None, springs=None, bonds=None, data=Non
                       solver.factorizations, solver.solves, time.perf_counter() - start]
             if analysis:
                 v = analysis["vector"]
-                values += [v["nbroken"], v["ncracks"], v["nseg"], v["seg_density"],
+                values += [v["nbroken"], v["ncracks"], v["nseg_relief"], v["seg_density_relief"],
                            v["nseg_cluster"], v["load"]]
             table.write(" ".join(f"{x:.10g}" for x in values) + "\n")
             table.flush()

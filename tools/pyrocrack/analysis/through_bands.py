@@ -1,5 +1,5 @@
 """Bands of broken springs that cross the ply, found from the bond topology alone: the rule-free
-check of "every visible through-band counted" next to compute crack/cluster's count by relief.
+check of "every visible through-band counted" next to compute ply/load's count by relief.
 
 The ply's interior (its top and bottom rows left out, as `pyrocrack cuts` and the paper leave
 out the interfaces) is a triangulated strip. A path from its top edge to its bottom edge through
@@ -21,7 +21,7 @@ least `prominence` springs: a smaller ridge is the same band. The defaults: `fra
 band that more springs cross broken than intact; `prominence` 4, the rise one lattice spacing
 beside a clean cut (two springs to the pinned triangle and two back), so bands at least a
 spacing apart are two. Two minima whose least-holding paths come within one spacing of each
-other in some row are one band that branches (a V, an X, a Y), as compute crack/cluster joins
+other in some row are one band that branches (a V, an X, a Y), as compute ply/load joins
 the cuts of one crack (`joined`).
 
 `audit` sets these bands against the cracks a count found (their mid-height x ranges, as
