@@ -1,11 +1,15 @@
 """Let `python3 -m pytest tools/tests` import the tools without PYTHONPATH (ctest sets it), and
-give the tests that run the real LAMMPS the build they run (skipped without one)."""
+give the tests that run the real LAMMPS the build they run (skipped without one). The suite
+writes no bytecode into the checkout (issue 28, item 3): not for the modules it imports, nor in
+the programs it starts (the study scripts' `pyrocrack` inherit the environment)."""
 import os
 import pathlib
 import sys
 
 import pytest
 
+sys.dont_write_bytecode = True
+os.environ["PYTHONDONTWRITEBYTECODE"] = "1"
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
 
 

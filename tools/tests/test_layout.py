@@ -137,3 +137,21 @@ def test_every_example_folder_has_its_readme_naming_its_logs():
         named = expand_braces(text)
         for log in sorted(folder.glob("log.*.g++.*")):
             assert log.name in named, f"{folder.name}/README.md does not name its log {log.name}"
+
+
+def test_the_suite_writes_no_bytecode_into_the_checkout(tmp_path):
+    """issue 28, item 3: test_curves' pipeline wrote __pycache__ into tools/pyrocrack, and the
+    study scripts' pyrocrack, started with the test's environment, still did. The suite's
+    modules are imported without bytecode, and a program started with the test's environment
+    (as test_studies starts the scripts) writes none: here a copy of the package imported in a
+    subprocess leaves no __pycache__ in the copy."""
+    import os
+    import shutil
+    import subprocess
+    import sys
+    assert sys.dont_write_bytecode
+    copy = tmp_path / "pyrocrack"
+    shutil.copytree(PACKAGE, copy, ignore=shutil.ignore_patterns("__pycache__"))
+    subprocess.run([sys.executable, "-c", "import pyrocrack.cli, pyrocrack.plot.snapshot"],
+                   cwd=tmp_path, env=dict(os.environ, PYTHONPATH=str(tmp_path)), check=True)
+    assert not list(copy.rglob("__pycache__")) and not list(copy.rglob("*.pyc"))

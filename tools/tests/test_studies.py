@@ -30,7 +30,9 @@ def examples(tmp_path):
 ])
 def test_reduced_study_runs_and_draws_its_figures(build, examples, study, folders):
     # the disorder study fixes ny itself (NY, default 20): a --var ny would be given twice
-    env = dict(os.environ, PYROCRACK_BIN=str(build / "bin"), NX="30", NY="8", SEEDS="1-2")
+    # the scripts' pyrocrack and analyse.py import the checkout's tools: no __pycache__ there
+    env = dict(os.environ, PYROCRACK_BIN=str(build / "bin"), NX="30", NY="8", SEEDS="1-2",
+               PYTHONDONTWRITEBYTECODE="1")
     subprocess.run(["sh", str(examples / study / "run.sh"), *SMALL], env=env, check=True,
                    stdout=subprocess.DEVNULL)
     for folder in folders:
