@@ -117,7 +117,10 @@ def test_other_settings_are_refused_and_errors_reported(lmp, tmp_path, capsys):
     log = tmp_path / "bad" / "seed-1" / "log.lammps"
     # the deck checks its variables first: LAMMPS names the one that is no number
     assert error.startswith("seed 1: failed: exit code 1: ERROR: ") and "Variable dt" in error
-    assert error.rstrip().endswith(f"(log: {log})")
+    # the failure names its log; without a terminal the runner's progress line follows it
+    failure, _, progress = error.partition("\npyrocrack ensemble: ")
+    assert failure.rstrip().endswith(f"(log: {log})")
+    assert progress.startswith("1/1 samples done")
 
 
 def test_version_names_lammps_its_library_and_the_plugin_files(lmp, build):
