@@ -30,7 +30,6 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_store_atom.h"
-#include "fix_viscous.h"
 #include "force.h"
 #include "group.h"
 #include "input.h"
@@ -54,22 +53,13 @@ namespace gear = pyrocrack::gear;
 
 static constexpr double UNKNOWN = std::numeric_limits<double>::quiet_NaN();
 
-namespace {
-
-// fix viscous keeps its gamma per type protected and offers no extract(); a pointer to the
-// member, named through a derived class, reads it without a copy of its parser
-struct ViscousGamma : FixViscous {
-  static const double *of(FixViscous *fix) { return fix->*(&ViscousGamma::gamma); }
-};
-
-}    // namespace
-
 /* ---------------------------------------------------------------------- */
 
 FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), order(4), reset_flag(0), stability_error(1), reported_limit(0.0),
-    law(gear::ForceLaw::position), deriv(nullptr), dt_state(0.0), stale(true), first_step(true),
-    nonfinite(false), reference(nullptr), reference_valid(false)
+    damping(0.0), viscous_warned(false), law(gear::ForceLaw::position), deriv(nullptr),
+    dt_state(0.0), stale(true), first_step(true), nonfinite(false), reference(nullptr),
+    reference_valid(false)
 {
   if (narg < 3) utils::missing_cmd_args(FLERR, "fix gear", error);
 
@@ -109,6 +99,12 @@ FixGear::FixGear(LAMMPS *lmp, int narg, char **arg) :
       else
         error->all(FLERR, iarg + 1, "Fix gear: stability must be error or warn, not {}",
                    arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "damping") == 0) {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix gear damping", error);
+      damping = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (damping < 0.0)
+        error->all(FLERR, iarg + 1, "Fix gear: damping must be >= 0, not {}", arg[iarg + 1]);
       iarg += 2;
     } else {
       error->all(FLERR, iarg, "Fix gear: unknown keyword {}", arg[iarg]);
@@ -190,6 +186,7 @@ int FixGear::setmask()
   int mask = 0;
   mask |= INITIAL_INTEGRATE;
   mask |= FINAL_INTEGRATE;
+  if (damping > 0.0) mask |= POST_FORCE;
   return mask;
 }
 
@@ -242,8 +239,9 @@ void FixGear::choose_kernels()
 
 /* ---------------------------------------------------------------------- */
 
-void FixGear::setup(int /*vflag*/)
+void FixGear::setup(int vflag)
 {
+  if (damping > 0.0) post_force(vflag);
   first_step = true;
   check_timestep();
   if (!reference_valid || reset_flag || stale) return;
@@ -262,24 +260,40 @@ void FixGear::setup(int /*vflag*/)
    the largest stable timestep u*(order, c0, zeta) / omega_max, with the highest frequency of
    the bond network as the bond style estimates it (bond_style spring/weibull offers it; other
    styles do not, and then nothing is checked) and the largest damping ratio
-   zeta = gamma / (2 m omega_max) that a fix viscous applies to this fix's atoms (damping
+   zeta = gamma / (2 m omega_max) of the fix's own drag (keyword damping) on its atoms (damping
    lowers the limit: at zeta = 0.02 by 7 % for order 4)
 ------------------------------------------------------------------------- */
 
 double FixGear::damping_ratio(double omega) const
 {
   double most = 0.0;
-  for (auto *fix : modify->get_fix_by_style("^viscous$")) {
-    const double *gamma = ViscousGamma::of(dynamic_cast<FixViscous *>(fix));
-    for (int i = 0; i < atom->nlocal; i++) {
-      if (!(atom->mask[i] & groupbit) || !(atom->mask[i] & fix->groupbit)) continue;
-      const double mass = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
-      if (mass > 0.0) most = std::max(most, gamma[atom->type[i]] / (2.0 * mass * omega));
-    }
+  for (int i = 0; i < atom->nlocal && damping > 0.0; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    const double mass = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
+    if (mass > 0.0) most = std::max(most, damping / (2.0 * mass * omega));
   }
   double all = 0.0;
   MPI_Allreduce(&most, &all, 1, MPI_DOUBLE, MPI_MAX, world);
   return all * force->ftm2v;
+}
+
+// a drag that another fix applies (fix viscous, fix langevin, ...) is not in the stability limit:
+// only the fix's own damping is known to it. Said once, for a fix viscous on the fix's atoms
+void FixGear::warn_of_other_damping()
+{
+  if (viscous_warned) return;
+  for (auto *fix : modify->get_fix_by_style("^viscous")) {
+    bigint mine = 0, shared = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && (atom->mask[i] & fix->groupbit)) ++mine;
+    MPI_Allreduce(&mine, &shared, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (shared > 0 && comm->me == 0)
+      error->warning(FLERR,
+                     "Fix gear {}: fix {} {} damps {} of its atoms; the stability limit counts "
+                     "only fix gear's own damping (keyword damping applies the same drag)",
+                     id, fix->style, fix->id, shared);
+    viscous_warned |= shared > 0;
+  }
 }
 
 // the highest frequency of the bond network, from every bond style that offers it through
@@ -300,18 +314,19 @@ void FixGear::check_timestep()
 {
   const double omega_max = bonds_omega_max();
   if (!(omega_max > 0.0)) return;
+  warn_of_other_damping();
   const double zeta = damping_ratio(omega_max);
   const double limit = (double) gear::stability_limit(order, law, zeta) / omega_max;
   const double dt = update->dt;
-  const std::string damping = zeta > 0.0
-      ? fmt::format("damping ratio {:.4g} from fix viscous", zeta)
+  const std::string damped = zeta > 0.0
+      ? fmt::format("damping ratio {:.4g} from keyword damping", zeta)
       : std::string("undamped");
   if (comm->me == 0 && limit != reported_limit)
     utils::logmesg(lmp,
                    "Fix gear {}: order {} c0 {} is stable for timestep < {:.6g} ({}; highest "
                    "frequency of the bonds omega_max = {:.6g})\n",
                    id, order, law == gear::ForceLaw::position ? "position" : "velocity", limit,
-                   damping, omega_max);
+                   damped, omega_max);
   reported_limit = limit;
   if (dt > limit && stability_error)
     error->all(FLERR, Error::NOLASTLINE,
@@ -319,12 +334,35 @@ void FixGear::check_timestep()
                "scheme for this bond network (omega_max = {:.6g}, from the bond style; {}): use "
                "timestep < {:.4g}, or run anyway with fix {} ... stability warn (a deck that "
                "sets the keyword from a variable: -var name warn)",
-               id, dt, limit, order, omega_max, damping, 0.9 * limit, id);
+               id, dt, limit, order, omega_max, damped, 0.9 * limit, id);
   if (dt > 0.9 * limit && comm->me == 0)
     error->warning(FLERR,
                    "Fix gear {}: timestep {} is {:.0f} % of the stability limit {:.6g} of the "
                    "order {} scheme ({}; docs: fix gear, stability)",
-                   id, dt, 100.0 * dt / limit, limit, order, damping);
+                   id, dt, 100.0 * dt / limit, limit, order, damped);
+}
+
+/* ----------------------------------------------------------------------
+   the drag -gamma v of keyword damping on the fix's atoms, with fix viscous's operations and in
+   the place among the fixes where a fix viscous defined next would act: the fixes defined after
+   this one (fix aveforce, fix addforce, ...) see the damped force, and the corrector
+   integrates it
+------------------------------------------------------------------------- */
+
+void FixGear::post_force(int /*vflag*/)
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  const int *mask = atom->mask;
+  int nlocal = atom->nlocal;
+  if (igroup == atom->firstgroup) nlocal = atom->nfirst;
+  const double drag = damping;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    f[i][0] -= drag * v[i][0];
+    f[i][1] -= drag * v[i][1];
+    f[i][2] -= drag * v[i][2];
+  }
 }
 
 /* ----------------------------------------------------------------------

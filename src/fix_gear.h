@@ -48,6 +48,7 @@ class FixGear : public Fix {
   void post_run() override;
   void init() override;
   void setup(int) override;
+  void post_force(int) override;
   void min_setup(int) override;
   void initial_integrate(int) override;
   void final_integrate() override;
@@ -72,6 +73,8 @@ class FixGear : public Fix {
   int reset_flag;           // 1: re-initialise the derivatives at the start of every run
   int stability_error;      // 1: a timestep past the estimated stability limit is an error
   double reported_limit;    // the limit last written to the log (reported again when it changes)
+  double damping;           // gamma of the drag -gamma v on the fix's atoms (keyword damping)
+  bool viscous_warned;      // the warning of another fix's drag was given
   pyrocrack::gear::ForceLaw law;
   std::array<double, pyrocrack::gear::max_values> c;
 
@@ -97,6 +100,7 @@ class FixGear : public Fix {
   bool finiteness_check_due() const;
   void check_finite();
   double damping_ratio(double omega) const;
+  void warn_of_other_damping();
   double bonds_omega_max() const;
   bigint moved_since_last_run();
   void rescale(double);

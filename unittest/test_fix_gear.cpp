@@ -140,7 +140,10 @@ TEST_F(FixGearTest, SyntaxErrors)
   EXPECT_LAMMPS_ERROR(command("fix bad all gear order"), "fix gear order");
   EXPECT_LAMMPS_ERROR(command("fix bad all gear c0 force"), "c0 must be position or velocity");
   EXPECT_LAMMPS_ERROR(command("fix bad all gear reset maybe"), "boolean");
-  EXPECT_LAMMPS_ERROR(command("fix bad all gear damping 0.1"), "Fix gear: unknown keyword damping");
+  EXPECT_LAMMPS_ERROR(command("fix bad all gear drag 0.1"), "Fix gear: unknown keyword drag");
+  EXPECT_LAMMPS_ERROR(command("fix bad all gear damping -1"),
+                      "Fix gear: damping must be >= 0, not -1");
+  EXPECT_LAMMPS_ERROR(command("fix bad all gear damping"), "fix gear damping");
   EXPECT_LAMMPS_ERROR(command("fix bad all gear order 4 4"), "Fix gear: unknown keyword 4");
   // the last one used to win in silence
   EXPECT_LAMMPS_ERROR(command("fix bad all gear order 4 order 2"),
@@ -261,6 +264,22 @@ TEST_F(FixGearTest, AtomSortingKeepsTheDerivatives)
   command("velocity all create 3.0 4928459 loop geom");
   command("run 200");
   EXPECT_LT(max_difference(state(), unsorted), 1e-9);
+}
+
+// Keyword damping is fix viscous's drag, applied where a fix viscous defined next would act: the
+// same trajectory to the last bit (issue 28: fix gear read fix viscous's gamma through its
+// protected member before; now it knows its own)
+TEST_F(FixGearTest, DampingIsFixViscousToTheBit)
+{
+  crystal("gear", true);
+  command("run 200");
+  const auto viscous = state();
+  crystal("gear damping 0.5", false);
+  command("run 200");
+  EXPECT_EQ(state(), viscous);
+  crystal("gear", false);
+  command("run 200");
+  EXPECT_GT(max_difference(state(), viscous), 1e-3);    // the damping matters
 }
 
 // Order 2 with c0 position is velocity Verlet written in scaled variables (see the doc page):
@@ -445,10 +464,10 @@ TEST_F(FixGearTest, TwoDimensionsAndPostForceFixes)
   EXPECT_EQ(flat, slab);
 }
 
-// A spring/weibull lattice tells fix gear its highest frequency, and fix viscous its damping; a
-// timestep past u*(N, c0, zeta) / omega_max is an error that names the limit and what to type
-// to run anyway, unless `stability warn`. The limit is real: damped as the paper's scene (fix
-// viscous 1, zeta = 1 / (2 omega_max)), the lattice under order 4 is stable just below
+// A spring/weibull lattice tells fix gear its highest frequency, and keyword damping its damping;
+// a timestep past u*(N, c0, zeta) / omega_max is an error that names the limit and what to type
+// to run anyway, unless `stability warn`. The limit is real: damped as the paper's scene (gamma
+// 1, zeta = 1 / (2 omega_max)), the lattice under order 4 is stable just below
 // u*(zeta) / omega_max and blows up just above. (Undamped, the order 4 and 5 schemes drift at
 // any dt, fast from u ~ 0.9: docs/fix_gear.rst.)
 TEST_F(FixGearTest, TimestepPastTheLatticeLimitIsAnError)
@@ -461,9 +480,8 @@ TEST_F(FixGearTest, TimestepPastTheLatticeLimitIsAnError)
       velocity all create 1e-6 4928459 loop geom
       compute kinetic all ke
       thermo_style custom step c_kinetic
-      fix damp all viscous 1.0
     )");
-    command("fix int all gear " + gear_args);
+    command("fix int all gear damping 1.0 " + gear_args);
     command(fmt::format("timestep {:.17g}", dt));
   };
   // kinetic energy after 3000 steps (or once it grew a millionfold) over the initial one
@@ -490,7 +508,7 @@ TEST_F(FixGearTest, TimestepPastTheLatticeLimitIsAnError)
     EXPECT_LAMMPS_ERROR(command("run 10"),
                         fmt::format("timestep .* is beyond the stability limit {:.6g} of the "
                                     "order 4 scheme .*omega_max = {:.6g}, from the bond "
-                                    "style; damping ratio {:.4g} from fix viscous\\): "
+                                    "style; damping ratio {:.4g} from keyword damping\\): "
                                     "use timestep < .*, or run anyway with fix int \\.\\.\\. "
                                     "stability warn",
                                     damped, omega, zeta));
@@ -523,4 +541,23 @@ TEST_F(FixGearTest, TimestepNearTheLatticeLimitIsAWarning)
   EXPECT_TRUE(std::regex_search(quiet, std::regex("Fix gear int: order 4 c0 position is stable")))
       << quiet;
   EXPECT_EQ(quiet.find("WARNING: Fix gear"), std::string::npos) << quiet;
+}
+
+// A drag another fix applies is not in the limit: fix gear says so once, naming the fix
+TEST_F(FixGearTest, FixViscousOnItsAtomsIsNamedInAWarning)
+{
+  triangular_lattice("p p p", "0 6 0 3 -0.5 0.5", 2, 2026,
+                     "bond_coeff 1 spring 100 1e6 4 1 0.4 broken 2\n"
+                     "bond_coeff 2 contact 100 0.4");
+  command("fix damp all viscous 1.0");
+  command("fix int all gear");
+  command("timestep 0.001");
+  const std::string log = logged("run 0", "viscous_warning.log");
+  EXPECT_TRUE(std::regex_search(
+      log,
+      std::regex("WARNING: Fix gear int: fix viscous damp damps [0-9]+ of its atoms; the "
+                 "stability limit counts only fix gear's own damping")))
+      << log;
+  EXPECT_TRUE(std::regex_search(log, std::regex("\\(undamped; highest frequency"))) << log;
+  EXPECT_EQ(logged("run 0", "viscous_again.log").find("fix viscous damp damps"), std::string::npos);
 }
