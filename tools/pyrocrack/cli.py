@@ -170,7 +170,7 @@ def cmd_quasistatic(args):
     if args.eps_max is not None and not args.eps_max > 0:
         raise InputError(f"--eps-max must be above 0, not {args.eps_max:g}")
     quasistatic.run_command(args.folder, args.out, args.atoms, args.springs, args.bonds, args.data,
-                            args.log, args.eps_max, args.steps, args.rows, args.dumps, args.cracks,
+                            args.log, args.eps_max, args.steps, args.rows, args.dumps,
                             atom_types=lattice.atom_types(args.atom_types),
                             bond_types=lattice.bond_types(args.matrix, args.interface))
     return 0
@@ -433,8 +433,6 @@ def add_quasistatic(sub):
                         "(default: the log's thermo steps)")
     static.add_argument("--dumps", action="store_true", help="also write the deck's atom and "
                         "bond dumps of the quasi-static states at the run's bond dump steps")
-    static.add_argument("--cracks", action="store_true", help="also count cracks and N_seg "
-                        "(crack_reference, the deck's rules) at every row: slow for large plies")
     static.add_argument("--atom-types", nargs=5, metavar=("PLY", "BOTTOM", "TOP", "LEFT", "RIGHT"),
                         help="atom types of the ply and of the fixed bottom and the moving top, "
                         "left and right bars (default the flagship deck's 1 2 3 4 5)")

@@ -4,7 +4,7 @@ import math
 import pytest
 
 from pyrocrack import InputError
-from pyrocrack.analysis import crack_reference as ref
+from oracles import crack_reference as ref
 
 MATRIX, BROKEN, IFACE, IFACE_BROKEN = 1, 2, 3, 4
 ROW = math.sqrt(3.0) / 2.0

@@ -12,6 +12,9 @@ PACKAGE = pathlib.Path(__file__).resolve().parents[1] / "pyrocrack"
 # package itself (pyrocrack/__init__.py: InputError, __version__) is below them all.
 LAYERS = ["io", "runs", "analysis", "theory", "plot", "cli"]
 PLOTTING = {"plot", "cli"}       # cli chooses the backend (matplotlib.use), plot draws
+# the tests' oracles (tools/tests/oracles), which the package does not ship
+TESTS_ONLY = {"oracles", "tests", "conftest"}
+ORACLES = pathlib.Path(__file__).resolve().parent / "oracles"
 
 
 def modules(root=PACKAGE):
@@ -69,6 +72,8 @@ def violations(root=PACKAGE):
         for line, target in imports(name, path, known):
             if target.split(".")[0] == "matplotlib" and mine not in PLOTTING:
                 wrong.append(f"{where}:{line}: imports {target} (only plot draws)")
+            if target.split(".")[0] in TESTS_ONLY:
+                wrong.append(f"{where}:{line}: imports {target}, the tests' own (issue 28)")
             if target.split(".")[0] != "pyrocrack" or mine == "(in no layer)":
                 continue
             theirs = layer_of(target)
@@ -82,6 +87,18 @@ def violations(root=PACKAGE):
 
 def test_imports_run_one_way():
     assert violations() == []
+
+
+def test_the_oracles_live_with_the_tests():
+    """issue 28, item 3: the independent references of the computes and the Python-built scenes
+    are the tests' (tools/tests/oracles), not the package's, and no module of the package
+    imports them (the check sees such an import: test_the_check_sees_a_wrong_import)."""
+    shipped = {path.stem for path in PACKAGE.rglob("*.py")}
+    assert {"crack_reference", "scenes"} <= {path.stem for path in ORACLES.glob("*.py")}
+    assert not shipped & {"crack_reference", "scenes"}
+    for name in ("deck_scene", "deck_laws", "write_spring_frame", "crack_analysis"):
+        assert not any(f"def {name}(" in path.read_text(encoding="utf-8")
+                       for path in PACKAGE.rglob("*.py")), name
 
 
 def test_every_layer_is_there():
@@ -102,7 +119,8 @@ def test_the_check_sees_a_wrong_import(tmp_path):
     (root / "io" / "dump.py").write_text("from .. import InputError\n\n\ndef f():\n"
                                          "    from ..analysis import cuts\n")
     (root / "analysis" / "cuts.py").write_text("import matplotlib\nfrom ..plot import snapshot\n"
-                                               "from ..io import dump\n")
+                                               "from ..io import dump\n"
+                                               "from oracles import crack_reference\n")
     (root / "plot" / "snapshot.py").write_text("from matplotlib.figure import Figure\n"
                                                "from ..analysis import cuts\n")
     (root / "curves.py").write_text("from .io import dump\nimport matplotlib.figure\n")
@@ -110,6 +128,7 @@ def test_the_check_sees_a_wrong_import(tmp_path):
     assert found == ["pyrocrack/analysis/cuts.py:1: imports matplotlib (only plot draws)",
                      "pyrocrack/analysis/cuts.py:2: analysis imports pyrocrack.plot.snapshot "
                      "(plot)",
+                     "pyrocrack/analysis/cuts.py:4: imports oracles, the tests' own (issue 28)",
                      "pyrocrack/curves.py: in no layer (one of io, runs, analysis, theory, plot, "
                      "cli)",
                      "pyrocrack/curves.py:2: imports matplotlib.figure (only plot draws)",

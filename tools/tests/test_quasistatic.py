@@ -15,6 +15,8 @@ from scipy.optimize import minimize
 from pyrocrack import cli
 from pyrocrack.analysis import cuts
 from pyrocrack.analysis import quasistatic as qs
+
+from oracles import crack_reference, scenes
 from pyrocrack.io import dump, logfile
 
 TOP = pathlib.Path(__file__).resolve().parents[2]
@@ -76,7 +78,7 @@ def test_one_row_ply_between_the_deck_bars_has_its_closed_form(eps):
     their rest length l0, the row stands sqrt(l0^2 - 1/4) above the bottom bar and the top bar
     as much above the row (geometrically exact), and the springs along the row, held at their
     length 1, carry k (r0 - rcore) eps, which is the side bars' reaction."""
-    lattice = qs.Lattice(unbreakable(qs.deck_scene(7, 1)))
+    lattice = qs.Lattice(unbreakable(scenes.deck_scene(7, 1)))
     law = lattice.scene.laws[qs.MATRIX]
     solver = qs.QuasiStatic(lattice)
     solver.relax(eps)
@@ -103,7 +105,7 @@ def test_one_row_ply_between_the_deck_bars_has_its_closed_form(eps):
 def test_lattice_equilibrium_is_the_energy_minimum_an_independent_minimiser_finds():
     """A small deck scene with several rows, where the side bars make the state non-affine: the
     Newton equilibrium is where BFGS on the energy alone (numerical gradients) ends."""
-    lattice = qs.Lattice(unbreakable(qs.deck_scene(5, 3)))
+    lattice = qs.Lattice(unbreakable(scenes.deck_scene(5, 3)))
     eps = 0.05
     solver = qs.QuasiStatic(lattice)
     solver.relax(eps)
@@ -179,9 +181,9 @@ def test_a_contact_that_closes_changes_the_break_strains():
 def test_forces_stiffness_and_strain_forces_are_derivatives_of_the_energy():
     """Finite differences on a deformed deck scene with broken springs, some of whose contacts
     push (a contact distance above the lattice spacing)."""
-    laws = qs.deck_laws()
+    laws = scenes.deck_laws()
     laws[qs.MATRIX_BROKEN] = qs.Contact(80.0, 1.03)
-    base = qs.deck_scene(5, 3)
+    base = scenes.deck_scene(5, 3)
     base.laws = laws
     lattice = qs.Lattice(base)
     rng = np.random.default_rng(4)
@@ -207,7 +209,7 @@ def test_forces_stiffness_and_strain_forces_are_derivatives_of_the_energy():
 def test_woodbury_solves_equal_a_fresh_factorisation_less_the_broken_springs():
     """Springs taken out of a kept factorisation by rank-one updates: its solves are those of
     the matrix assembled without their axial stiffness."""
-    lattice = qs.Lattice(qs.deck_scene(6, 3))
+    lattice = qs.Lattice(scenes.deck_scene(6, 3))
     solver = qs.QuasiStatic(lattice)
     solver.relax(0.02)
     solver.refactor()
@@ -231,7 +233,7 @@ def test_breaks_are_those_of_a_brute_force_strain_grid():
     """The same lattice loaded by small strain steps, an avalanche after each, with no
     extrapolation: every spring breaks in the same step of the grid as the event solver puts
     it (the event solver's strain lies in (previous grid strain, grid strain])."""
-    lattice = qs.Lattice(qs.deck_scene(12, 4, seed=3))
+    lattice = qs.Lattice(scenes.deck_scene(12, 4, seed=3))
     events = qs.QuasiStatic(lattice)
     events.run([0.04])
     grid = np.linspace(0.0, 0.04, 801)
@@ -249,7 +251,7 @@ def test_breaks_are_those_of_a_brute_force_strain_grid():
 
 
 def test_snapping_restores_the_lattice_behind_rounded_positions():
-    exact = qs.deck_scene(9, 5).positions
+    exact = scenes.deck_scene(9, 5).positions
     rounded = np.array([[float(f"{v:.6g}") for v in row] for row in exact])
     snapped, correction = qs.snap_to_lattice(rounded)
     assert 1e-6 < correction < 1e-4 and np.abs(snapped - exact).max() < 1e-14
@@ -262,12 +264,12 @@ def test_snapping_restores_the_lattice_behind_rounded_positions():
 def write_run(folder, nx=12, ny=4, steps=1000, seed=5):
     """A run's step-0 atom and spring dumps, bond dump (three identical frames), data file and
     log, written as the deck writes them, from a scene built in Python."""
-    base = qs.deck_scene(nx, ny, seed=seed)
+    base = scenes.deck_scene(nx, ny, seed=seed)
     solver = qs.QuasiStatic(qs.Lattice(base))
     with open(folder / qs.ATOM_DUMP, "w") as atoms, open(folder / "bonds0", "w") as bonds:
         qs.write_dump_frames(solver, 0, atoms, bonds)
     with open(folder / qs.SPRING_DUMP, "w") as springs:
-        qs.write_spring_frame(base, springs)
+        scenes.write_spring_frame(base, springs)
     frame = (folder / "bonds0").read_text()
     (folder / qs.BOND_DUMP).write_text("".join(frame.replace("TIMESTEP\n0\n", f"TIMESTEP\n{s}\n")
                                                for s in (0, steps // 2, steps)))
@@ -290,7 +292,7 @@ def write_run(folder, nx=12, ny=4, steps=1000, seed=5):
 
 def test_command_writes_the_table_breaks_and_dumps_other_tools_read(tmp_path, capsys):
     write_run(tmp_path)
-    assert cli.main(["quasistatic", str(tmp_path), "--dumps", "--cracks"]) == 0
+    assert cli.main(["quasistatic", str(tmp_path), "--dumps"]) == 0
     printed = capsys.readouterr().out
     table = logfile.read_thermo(tmp_path / qs.TABLE)[-1]
     assert table["Step"] == [0, 250, 500, 750, 1000]
@@ -307,9 +309,23 @@ def test_command_writes_the_table_breaks_and_dumps_other_tools_read(tmp_path, ca
     assert qs.broken_in_dump(tmp_path / qs.QS_BOND_DUMP, 1000) == qs.broken_at(breaks, 0.06)
     step, _, profile, _, _ = cuts.analyse(tmp_path / qs.QS_ATOM_DUMP, tmp_path / qs.QS_BOND_DUMP)
     assert step == 1000 and np.nanmin(profile) < 1.0
-    assert "Nseg" in table and table["Nseg"][0] == 0
+    assert "Nseg" not in table    # the crack columns are the oracle's (below) or the deck's
     # the comparison with the run's (intact) bond dump: nothing there, everything here
     assert "1000 0.06 0 " in printed
+
+
+def test_a_crack_analysis_adds_its_columns_and_the_crack_ids(tmp_path, capsys):
+    """The shipped solver counts no cracks (issue 28: the crack analysis is the tests' oracle,
+    tools/tests/oracles); given one, its table has the deck's crack columns and its dumps the
+    crack IDs."""
+    write_run(tmp_path)
+    qs.run_command(tmp_path, dumps=True, crack_analysis=crack_reference.analyse_state)
+    capsys.readouterr()
+    table = logfile.read_thermo(tmp_path / qs.TABLE)[-1]
+    assert all(name in table for name in qs.CRACK_COLUMNS)
+    assert table["Nseg"][0] == 0 and table["cracks"][-1] >= 1
+    _, names, data = dump.read_dump(tmp_path / qs.QS_ATOM_DUMP)[-1]
+    assert names == ["id", "type", "x", "y", "crack"] and np.any(data[:, 4] > 0)
 
 
 @pytest.mark.parametrize("damage, message", [
@@ -475,7 +491,7 @@ def test_another_decks_type_numbers_are_options(tmp_path, capsys):
     command = ["quasistatic", str(other), "--atom-types", "11", "12", "13", "14", "15"]
     assert cli.main(command) == 1
     assert "bond type 1 is no spring that breaks into 2 (--matrix 1:2" in capsys.readouterr().err
-    assert cli.main(command + ["--matrix", "5:6", "--interface", "7:8", "--cracks"]) == 0
+    assert cli.main(command + ["--matrix", "5:6", "--interface", "7:8"]) == 0
     want = qs.read_breaks(flagship / qs.BREAKS)
     got = qs.read_breaks(other / qs.BREAKS)
     assert len(got) == len(want) > 5

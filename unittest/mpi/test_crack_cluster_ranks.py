@@ -1,5 +1,5 @@
 """compute crack/cluster and compute ply/load against the Python reference
-(tools/pyrocrack/analysis/crack_reference.py) at 1, 2 and 4 ranks: every global, local and
+(tools/tests/oracles/crack_reference.py) at 1, 2 and 4 ranks: every global, local and
 per-atom output, on lattices with spanning straight and zig-zag cracks, parallel cracks one
 spacing apart, micro-cracks, cracks touching one side,
 delaminations, a crack across the periodic boundary and a random pattern; the profile along x
@@ -10,7 +10,7 @@ import random
 
 import harness
 from crack_lattice import BROKEN, INTERFACE, MATRIX, SIDE_INTERFACE, Lattice
-from pyrocrack.analysis import crack_reference as ref
+from oracles import crack_reference as ref
 from pyrocrack.analysis import ply_load
 from pyrocrack.analysis.quasistatic import Contact, Spring
 

@@ -2,7 +2,7 @@
 with a count that can be argued: a ply of 96 x 12 fibres on rigid bars (the flagship's
 constraints: bottom bar fixed, the others rigid in y only, every bar held in x), the matrix
 shrunk by eps, the springs unbreakable, the lattice relaxed by minimize. The profile and the
-count against the Python reference (tools/pyrocrack/analysis/crack_reference.py, ply_load.py) from the
+count against the Python reference (tools/tests/oracles/crack_reference.py, tools/pyrocrack/analysis/ply_load.py) from the
 relaxed positions, and the same bits at 1, 2 and 4 ranks from the relaxed state's data file."""
 import math
 import pathlib
@@ -10,7 +10,7 @@ import random
 
 import harness
 from crack_lattice import BROKEN, INTERFACE, MATRIX, SIDE_INTERFACE, Lattice
-from pyrocrack.analysis import crack_reference as ref
+from oracles import crack_reference as ref
 from pyrocrack.analysis import ply_load
 from pyrocrack.analysis.quasistatic import Contact, Spring
 

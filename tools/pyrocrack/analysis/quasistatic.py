@@ -30,7 +30,6 @@ from ..io.lattice import (BOTTOM_BAR, FLAGSHIP, FLAGSHIP_ATOMS, INTERFACE, INTER
                           LEFT_BAR, MATRIX, MATRIX_BROKEN, PLY, RIGHT_BAR, TOP_BAR)
 from ..io.text import read_lines
 from ..runs import sample
-from . import crack_reference
 
 MOVING_BARS = FLAGSHIP_ATOMS.moving
 ROW = math.sqrt(3.0) / 2.0
@@ -258,47 +257,9 @@ def run_length(log, table):
     return int(table["Step"][-1]) if table.get("Step") else None
 
 
-def deck_laws(k=100.0, F0=0.2, m=4.0, F0i=0.3, mi=4.0, vf=0.6):
-    """The deck's bond coefficients (s = 1, 2 r_f from v_f as its Eq. Kantenlange)."""
-    dcore = 2.0 * math.sqrt(vf * math.sqrt(3.0)) / math.sqrt(2.0 * math.pi)
-    return {MATRIX: Spring(k, F0, m, 1.0, dcore, MATRIX_BROKEN), MATRIX_BROKEN: Contact(k, dcore),
-            INTERFACE: Spring(k, F0i, mi, 1.0, dcore, INTERFACE_BROKEN),
-            INTERFACE_BROKEN: Contact(k, dcore)}
-
-
-def deck_scene(nx, ny, seed=1, **laws):
-    """The scene of examples/pyrolysis/in.pyrolysis (orient x) built in Python: the same lattice
-    sites, ply and bars, atom and bond types and laws (deck_laws' keywords), for tests and
-    timings without LAMMPS. Thresholds are Weibull deviates of numpy's generator, not the bond
-    style's hash, and IDs run row by row."""
-    laws = deck_laws(**laws)
-    length, thickness = nx - 1.0, (ny - 1) * ROW
-    sites = [(i + 0.5 * (j % 2), j) for j in range(-1, ny + 1) for i in range(-2, nx + 2)
-             if -1.01 <= i + 0.5 * (j % 2) <= length + 1.01]
-    positions = np.array([(x, j * ROW) for x, j in sites])
-    x, y = positions[:, 0], positions[:, 1]
-    ply = (x > -0.01) & (x < length + 0.01) & (y > -0.01) & (y < thickness + 0.01)
-    kinds = np.select([ply, y > thickness + 0.01, y < -0.01, x < -0.01],
-                      [PLY, TOP_BAR, BOTTOM_BAR, LEFT_BAR], RIGHT_BAR)
-    where = {(int(round(2 * x)), j): n for n, (x, j) in enumerate(sites)}
-    pairs, types = [], []
-    for (x2, j), n in where.items():
-        for other in ((x2 + 2, j), (x2 + 1, j + 1), (x2 - 1, j + 1)):
-            m = where.get(other)
-            if m is not None and (ply[n] or ply[m]):    # the bars' atoms are not bonded
-                pairs.append((n, m))
-                types.append(MATRIX if ply[n] and ply[m] else INTERFACE)
-    types = np.array(types)
-    rng = np.random.default_rng(seed)
-    strength = np.where(types == MATRIX, laws[MATRIX].F0, laws[INTERFACE].F0)
-    modulus = np.where(types == MATRIX, laws[MATRIX].m, laws[INTERFACE].m)
-    thresholds = strength * (-np.log1p(-rng.random(len(types)))) ** (1.0 / modulus)
-    return Scene(np.arange(1, len(sites) + 1), kinds, positions, np.array(pairs), types,
-                 thresholds, laws)
-
-
 # ---------------------------------------------------------------------------------------------
 # the mechanics
+
 
 def dof_map(kinds, atom_types=FLAGSHIP_ATOMS):
     """(n, 2) index of the unknown each atom coordinate follows, -1 where it is held: x and y of
@@ -760,46 +721,7 @@ def compare_with_dynamics(bond_dump, breaks, schedule, types=FLAGSHIP):
 
 
 # ---------------------------------------------------------------------------------------------
-# cracks (crack_reference, the deck's rules) and dumps in the deck's format
-
-def sides_of(lattice):
-    """The ply's boundary rows and columns as the deck's groups: the ply fibres an interface
-    spring joins to the top, bottom, left or right bar."""
-    scene = lattice.scene
-    sides = {name: set() for name in ("top", "bottom", "left", "right")}
-    kinds = scene.atom_types
-    bar_side = {kinds.top: "top", kinds.bottom: "bottom", kinds.left: "left",
-                kinds.right: "right"}
-    for a, b in scene.pairs:
-        for fibre, other in ((a, b), (b, a)):
-            if scene.kinds[fibre] == kinds.ply and scene.kinds[other] in bar_side:
-                sides[bar_side[scene.kinds[other]]].add(int(scene.ids[fibre]))
-    return sides
-
-
-def crack_analysis(solver, span="reach", join="rhombus"):
-    """crack_reference.analyse of the solver's state with the deck's compute cracks (span reach
-    join rhombus by default): {"vector": ..., "peratom": ...}."""
-    lattice = solver.lattice
-    scene = lattice.scene
-    xy = lattice.positions(solver.q)
-    atoms = {int(i): (int(t), float(x), float(y))
-             for i, t, (x, y) in zip(scene.ids, scene.kinds, xy)}
-    types = lattice.bond_types(solver.intact)
-    bonds = [(int(t), int(scene.ids[a]), int(scene.ids[b]))
-             for t, (a, b) in zip(types, scene.pairs)]
-    ply = {int(i) for i, t in zip(scene.ids, scene.kinds) if t == scene.atom_types.ply}
-    springs = scene.bond_types
-    rest = {t: law.rest_length(solver.eps) for t, law in scene.laws.items()
-            if isinstance(law, Spring)}
-    box = [float(v) for v in box_lines(scene)[1].split()[:2]]
-    return crack_reference.analyse(atoms, bonds, ply=ply, sides=sides_of(lattice),
-                                   matrix=set(springs.matrix_intact),
-                                   interface=set(springs.interface_intact),
-                                   broken_of=dict(springs.matrix + springs.interface),
-                                   rest_length=rest, join=join, span=span, laws=scene.laws,
-                                   eps=solver.eps, box=box)
-
+# dumps in the deck's format
 
 def box_lines(scene):
     """The atom dump's BOX BOUNDS item, or one around the scene (a scene built in Python)."""
@@ -829,16 +751,6 @@ def write_dump_frames(solver, step, atom_handle, bond_handle, cracks=None):
         bond_handle.write(f"{scene.ids[a]} {scene.ids[b]} {t}\n")
 
 
-def write_spring_frame(scene, handle):
-    """The deck's dump.pyrolysis.springs of a scene: its one step-0 frame of every bond with
-    its threshold (0 for none, as compute bond/local b1 gives for contacts)."""
-    threshold = np.where(np.isfinite(scene.thresholds), scene.thresholds, 0.0)
-    handle.write(f"ITEM: TIMESTEP\n0\nITEM: NUMBER OF ENTRIES\n{len(scene.types)}\n")
-    handle.write("\n".join(box_lines(scene)) + "\nITEM: ENTRIES batom1 batom2 btype threshold\n")
-    for (a, b), t, f in zip(scene.pairs, scene.types, threshold):
-        handle.write(f"{scene.ids[a]} {scene.ids[b]} {t} {f:.17g}\n")
-
-
 def eps_c(scene):
     """The deck's strain scale F0 Gamma(1 + 1/m) / (k (r0 - rcore)) of the matrix springs."""
     law = scene.laws.get(scene.bond_types.matrix_intact[0])
@@ -852,7 +764,8 @@ def eps_c(scene):
 
 TABLE_COLUMNS = ["Step", "eps", "eps/eps_c", "broken", "broken/bonds", "delaminated", "breaks",
                  "avalanches", "factorizations", "solves", "wall"]
-# Nseg by relief, as the deck's Nseg; Nseg_rule by the paper's cluster rule; load as the deck's
+# with a crack analysis (run_command's crack_analysis): Nseg by relief, as the deck's Nseg;
+# Nseg_rule by the paper's cluster rule; load as the deck's
 CRACK_COLUMNS = ["broken_reach", "cracks", "Nseg", "Nseg_t/l", "Nseg_rule", "load"]
 
 
@@ -867,13 +780,16 @@ def table_steps(schedule, log_steps, rows):
 
 
 def run_command(folder, out=None, atoms=None, springs=None, bonds=None, data=None, log=None,
-                eps_max=None, steps=None, rows=None, dumps=False, cracks=False, report=print,
-                atom_types=FLAGSHIP_ATOMS, bond_types=FLAGSHIP, progress_file=None):
+                eps_max=None, steps=None, rows=None, dumps=False, crack_analysis=None,
+                report=print, atom_types=FLAGSHIP_ATOMS, bond_types=FLAGSHIP, progress_file=None):
     """pyrocrack quasistatic: solve a run's scene, write the table, the breaks and (with dumps)
     the deck's dumps of the quasi-static states; report a summary and the comparison with the
     run's bond dump. atom_types, bond_types: the run's (lattice.AtomTypes, BondTypes). A progress
     bar over the stops (the breaks so far) goes to progress_file (default stderr) when that is a
-    terminal. Returns the solver."""
+    terminal. crack_analysis(solver) -> {"vector": ..., "peratom": ...}, when given (the tests'
+    oracle, oracles.crack_reference.analyse_state), adds CRACK_COLUMNS to the table and the crack
+    IDs to the dumps (the deck in the limit, -var integrator quasistatic, has them from its
+    computes). Returns the solver."""
     folder = pathlib.Path(folder)
     out = pathlib.Path(out) if out else folder
     given = {"--atoms": (atoms, ATOM_DUMP), "--springs": (springs, SPRING_DUMP),
@@ -914,7 +830,7 @@ def run_command(folder, out=None, atoms=None, springs=None, bonds=None, data=Non
     scale = eps_c(scene)
     table.write(f"# pyrocrack quasistatic {folder}: eps_max {schedule.eps_max:.10g} over "
                 f"{schedule.steps} steps, eps_c {scale:.10g}\n")
-    header = TABLE_COLUMNS + (CRACK_COLUMNS if cracks else [])
+    header = TABLE_COLUMNS + (CRACK_COLUMNS if crack_analysis else [])
     table.write(" ".join(header) + "\n")
     row_set = set(row_steps)
     from tqdm import tqdm
@@ -926,7 +842,8 @@ def run_command(folder, out=None, atoms=None, springs=None, bonds=None, data=Non
         step = schedule.step(solver.eps)
         bar.update(1)
         bar.set_postfix_str(f"step {step}, {len(solver.breaks)} breaks")
-        analysis = crack_analysis(solver) if cracks and (step in row_set or dumps) else None
+        analysis = (crack_analysis(solver) if crack_analysis and (step in row_set or dumps)
+                    else None)
         if step in row_set:
             counts = solver.counts()
             values = [step, solver.eps, solver.eps / scale, counts["broken"],

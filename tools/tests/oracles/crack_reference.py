@@ -11,8 +11,9 @@ import numpy as np
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import connected_components
 
-from ..io import datafile, dump
-from . import ply_load
+from pyrocrack.analysis import ply_load
+from pyrocrack.analysis.quasistatic import Spring, box_lines
+from pyrocrack.io import datafile, dump
 
 # names of the global vector entries, in the order of compute crack/cluster and of compute
 # ply/load (thickness and length are in both)
@@ -342,3 +343,42 @@ def network_pieces(ply, bonds, matrix, sides):
     top = {label[index[a]] for a in sides["top"] if a in index}
     bottom = {label[index[a]] for a in sides["bottom"] if a in index}
     return npieces, len(top & bottom)
+
+
+def sides_of(lattice):
+    """The ply's boundary rows and columns as the deck's groups: the ply fibres an interface
+    spring joins to the top, bottom, left or right bar."""
+    scene = lattice.scene
+    sides = {name: set() for name in ("top", "bottom", "left", "right")}
+    kinds = scene.atom_types
+    bar_side = {kinds.top: "top", kinds.bottom: "bottom", kinds.left: "left",
+                kinds.right: "right"}
+    for a, b in scene.pairs:
+        for fibre, other in ((a, b), (b, a)):
+            if scene.kinds[fibre] == kinds.ply and scene.kinds[other] in bar_side:
+                sides[bar_side[scene.kinds[other]]].add(int(scene.ids[fibre]))
+    return sides
+
+
+def analyse_state(solver, span="reach", join="rhombus"):
+    """analyse() of a quasi-static solver's state (pyrocrack.analysis.quasistatic.QuasiStatic) with the deck's compute cracks (span reach
+    join rhombus by default): {"vector": ..., "peratom": ...}."""
+    lattice = solver.lattice
+    scene = lattice.scene
+    xy = lattice.positions(solver.q)
+    atoms = {int(i): (int(t), float(x), float(y))
+             for i, t, (x, y) in zip(scene.ids, scene.kinds, xy)}
+    types = lattice.bond_types(solver.intact)
+    bonds = [(int(t), int(scene.ids[a]), int(scene.ids[b]))
+             for t, (a, b) in zip(types, scene.pairs)]
+    ply = {int(i) for i, t in zip(scene.ids, scene.kinds) if t == scene.atom_types.ply}
+    springs = scene.bond_types
+    rest = {t: law.rest_length(solver.eps) for t, law in scene.laws.items()
+            if isinstance(law, Spring)}
+    box = [float(v) for v in box_lines(scene)[1].split()[:2]]
+    return analyse(atoms, bonds, ply=ply, sides=sides_of(lattice),
+                   matrix=set(springs.matrix_intact),
+                   interface=set(springs.interface_intact),
+                   broken_of=dict(springs.matrix + springs.interface),
+                   rest_length=rest, join=join, span=span, laws=scene.laws,
+                   eps=solver.eps, box=box)
