@@ -104,3 +104,20 @@ def test_the_audit_names_missed_bands_lone_cracks_and_double_counts():
     assert [round(float(bands.x[g[0]])) for g in missed] == [20]
     assert alone == [(4.0, 5.0)]
     assert len(twice) == 1 and len(twice[0]) == 2
+
+
+def test_a_path_does_not_pass_through_the_other_interface():
+    """A crack through the lower three of the ten rows is not a band, also beside a crack through
+    the ply: the path from the top edge to a mid-height triangle went down the through-crack,
+    along the bottom edge (one node, a free passage) and up the short crack, and so held as
+    little from above as from below (found on disorder m10 seed 8: 64 bands against 47 by
+    relief)."""
+    half = (26.25, 0.0, -1.0, 3.5 * ROW)
+    alone = through(half)
+    beside = through((12.25, 0.0, -1.0, 20.0), half)
+    assert len(alone.x) == 0
+    assert holding_at(beside, 26.25) == holding_at(alone, 26.25) > 0
+    assert list(np.round(beside.x)) == [12]
+    # the least-holding path through the band crosses the ply from top to bottom near its x
+    path = beside.paths[0]
+    assert np.ptp(path[:, 1]) > 8 * ROW and np.ptp(path[:, 0]) < 3.0

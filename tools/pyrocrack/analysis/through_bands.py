@@ -90,9 +90,10 @@ def interior_springs(positions, pairs, kind, types=FLAGSHIP):
 
 
 def dual_graph(positions, springs, holds, spacing):
-    """The graph of the interior's triangles, two more nodes for its top and bottom edges (the
-    springs of one triangle that lie along a row, with the triangle below them or above), and an
-    edge across each spring costing 1 if it is intact: (graph, triangles, top, bottom)."""
+    """The directed graph of the interior's triangles, two more nodes for its top and bottom edges
+    (the springs of one triangle that lie along a row, with the triangle below them or above),
+    with edges out of them only, and an edge across each spring costing 1 if it is intact:
+    (graph, triangles, top, bottom)."""
     faces = triangles(springs)
     key = {tuple(p): h for p, h in zip(np.sort(springs, axis=1).tolist(), holds)}
     (shared, t1, t2), (single, t0) = dual_edges(faces)
@@ -104,12 +105,12 @@ def dual_graph(positions, springs, holds, spacing):
     at_top, at_bottom = along_row & below, along_row & ~below
     n = len(faces)
     top, bottom = n, n + 1
-    tail = np.concatenate([t1, t2, np.full(at_top.sum(), top), t0[at_top],
-                           np.full(at_bottom.sum(), bottom), t0[at_bottom]])
-    head = np.concatenate([t2, t1, t0[at_top], np.full(at_top.sum(), top),
-                           t0[at_bottom], np.full(at_bottom.sum(), bottom)])
-    weight = np.concatenate([cost, cost, edge_cost[at_top], edge_cost[at_top],
-                             edge_cost[at_bottom], edge_cost[at_bottom]])
+    # the edges' nodes are sources only: a path from one edge never passes through the other
+    # (one node for a whole edge is a free passage along it: down one crack through the ply
+    # and up another one that reaches only partway)
+    tail = np.concatenate([t1, t2, np.full(at_top.sum(), top), np.full(at_bottom.sum(), bottom)])
+    head = np.concatenate([t2, t1, t0[at_top], t0[at_bottom]])
+    weight = np.concatenate([cost, cost, edge_cost[at_top], edge_cost[at_bottom]])
     return csr_matrix((weight, (tail, head)), shape=(n + 2, n + 2)), faces, top, bottom
 
 
