@@ -97,16 +97,8 @@ enum {
 enum { M_LARGEST, M_SEG_XMAX, M_SEG_MINUS_XMIN, NMAXES };
 
 constexpr double NO_CRACK = std::numeric_limits<double>::max();
-const char *const SIDE_NAME[ComputePly::NSIDES] = {"top", "bottom", "left", "right"};
 constexpr unsigned SIDE_FLAG[ComputePly::NSIDES] = {crack::TOP, crack::BOTTOM, crack::LEFT,
                                                     crack::RIGHT};
-
-int side_index(const char *word)
-{
-  for (int s = 0; s < ComputePly::NSIDES; ++s)
-    if (strcmp(word, SIDE_NAME[s]) == 0) return s;
-  return -1;
-}
 
 }    // namespace
 
@@ -136,7 +128,7 @@ ComputeCrackCluster::ComputeCrackCluster(LAMMPS *lmp, int narg, char **arg) :
   for (int s = 0; s < NSIDES; ++s)
     if ((outside & SIDE_FLAG[s]) && side_group[s].empty())
       error->all(FLERR, "Compute crack/cluster: outside side {} has no group (keyword {})",
-                 SIDE_NAME[s], SIDE_NAME[s]);
+                 side_name(s), side_name(s));
   if (!outside_given)
     for (int s = 0; s < NSIDES; ++s)
       if (!side_group[s].empty()) outside |= SIDE_FLAG[s];

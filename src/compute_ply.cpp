@@ -38,17 +38,20 @@ using namespace LAMMPS_NS;
 namespace crack = pyrocrack::crack;
 
 namespace {
-
 const char *const SIDE_NAME[ComputePly::NSIDES] = {"top", "bottom", "left", "right"};
+}    // namespace
 
-int side_index(const char *word)
+const char *ComputePly::side_name(int side)
 {
-  for (int s = 0; s < ComputePly::NSIDES; ++s)
+  return SIDE_NAME[side];
+}
+
+int ComputePly::side_index(const char *word)
+{
+  for (int s = 0; s < NSIDES; ++s)
     if (strcmp(word, SIDE_NAME[s]) == 0) return s;
   return -1;
 }
-
-}    // namespace
 
 /* ---------------------------------------------------------------------- */
 

@@ -90,6 +90,9 @@ class ComputePly : public Compute {
   // that every rank computes it from the same numbers; returns its length
   double spring_delta(int i, int j, double *delta, int &from) const;
   int class_of(int type) const { return type > 0 ? edge_class[type] : OTHER; }
+  // "top", "bottom", "left", "right", and the side a keyword names (-1: none)
+  static const char *side_name(int side);
+  static int side_index(const char *word);
 
  private:
   void parse_types(int &iarg, int narg, char **arg, std::vector<char> &listed, const char *what);
