@@ -11,8 +11,9 @@ size, both per atom.
 
 Crack compute at nx = 450, 4500 and 45 000 (1e4 to 1e6 atoms): the deck without dumps and
 restarts, loaded to eps = 0.06 within 400 steps (a fast ramp that breaks a quarter of the springs
-at every size), then 20 steps with the two crack/cluster computes of the deck analysing every
-step: their cost per call is the "Output" row over the calls.
+at every size), then 20 steps with the deck's analysis computes (crack/cluster twice and
+ply/load since 24 Dec 2026; two crack/cluster computes before) analysing every step: their cost
+per call is the "Output" row over the calls.
 
 MPI: 1 and 2 ranks on the 800 x 20 flagship as it is (the full loading): the thermo must be identical to the last digit, and the parallel efficiency is
 T1 / (2 T2).
@@ -102,7 +103,7 @@ def size_series(lmp, work, max_atoms):
 
 
 def crack_compute_series(lmp, work, max_atoms):
-    """Per call of the deck's two crack/cluster computes on a damaged ply, nx = 450 ... 45 000."""
+    """Per call of the deck's analysis computes on a damaged ply, nx = 450 ... 45 000."""
     deck = work / "in.cracks"
     text = DECK.read_text()
     for pattern in (r"dump ", r"dump_modify ", r"restart ", r"write_restart ", r"write_data "):
@@ -166,7 +167,7 @@ def plot(results, path):
     if isinstance(cracks, list) and cracks:
         per_call = [r["ns_per_atom_call"] for r in cracks]
         cost.loglog([r["atoms"] for r in cracks], per_call, "s--",
-                    label="one crack/cluster analysis per atom, ply 26 % broken")
+                    label="one analysis (the deck's computes) per atom, ply 26 % broken")
         ns_all = ns + per_call
     else:
         ns_all = ns
