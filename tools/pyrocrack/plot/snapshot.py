@@ -13,7 +13,7 @@ from ..io.lattice import FLAGSHIP_ATOMS
 # kinds of broken springs, in drawing order (the last on top): colour, legend text
 KINDS = {
     "ends": ("0.55", "ply ends: {springs} broken interface spring{s}"),
-    "delamination": ("tab:green", "delaminations: {springs} broken interface spring{s}"),
+    "delamination": ("tab:green", "interfaces: {springs} broken interface spring{s}"),
     "other": ("navy", "other cracks: {springs} spring{s} in {cracks} crack{c}"),
     "segmentation": ("darkorange", "spanning clusters (the paper's rule): {springs} spring{s} in "
                      "{cracks} crack{c}"),
