@@ -1,12 +1,12 @@
 #!/bin/sh
 # The paper's scene in the quasi-static limit against the dynamics (issue 27): the flagship deck
 # (800 x 20, m = 4) with -var integrator gear (the deck's dynamics) and quasistatic
-# (run_style quasistatic), SEEDS (default 1-3) each; then analyse.py: the headline numbers of
+# (run_style quasistatic), SEEDS (default 1-9) each; then analyse.py: the headline numbers of
 # both with their standard errors (results.json) and the figure limit.png. Resumable. NX, SEEDS and
 # JOBS as in ../study.sh (JOBS=2: the two ensembles side by side; the limit takes about two
-# minutes a sample at 800 x 20).
+# minutes a sample at 800 x 20, its nine one after another: about 18 minutes).
 cd "$(dirname "$0")"
-SEEDS=${SEEDS:-1-3}
+SEEDS=${SEEDS:-1-9}
 . ../study.sh
 run_ensembles integrator "gear quasistatic" "$@"
 "$bin/pyrocrack" curves runs/integratorgear runs/integratorquasistatic \
