@@ -288,11 +288,14 @@ void Quasistatic::cleanup()
         "Quasi-static: {} breaks in {} avalanches; {} factorisations ({:.3g} s), {} "
         "downdates ({:.3g} s), {} solves ({:.3g} s), {} Newton iterations, {} strain "
         "tries; {} unknowns, {:.0f} factor entries, {:.3g} MB; {:.3g} s in the solver; {} "
-        "Newton steps backtracked ({} climbing: refactorised positive definite)\n",
+        "Newton steps backtracked ({} climbing: refactorised positive definite); the final "
+        "state: largest residual force {:.3g} (tolerance {:.3g}), the most loaded intact spring "
+        "at {:.9g} of its threshold\n",
         solver->breaks().size(), solver->avalanches(), c.factorisations, c.factorise_seconds,
         c.downdates, c.downdate_seconds, c.solves, c.solve_seconds, c.newton, c.tries,
         solver->scene().ndof, factor->factor_entries(), factor->memory_bytes() / 1e6, seconds,
-        c.back_tracks, c.ascents);
+        c.back_tracks, c.ascents, solver->residual_norm(), solver->force_tolerance(),
+        solver->largest_load());
   }
 }
 

@@ -6,6 +6,7 @@ continuous one does, the fibre bundle's closed form built from the package's sty
 errors of bad input and of more than one rank."""
 import csv
 import pathlib
+import re
 import shutil
 import subprocess
 
@@ -101,14 +102,23 @@ def check_equilibrium(folder, restart, bars=(3, 4, 5), held=(2,), ply=1):
           f"{restart.name}: residual force {max(on_ply, on_bars):.2g} < {FORCE_TOL:g} "
           f"(ply fibres {on_ply:.2g}, bars' net y {on_bars:.2g})")
     check(load < 1.0, f"{restart.name}: every intact spring below its threshold (largest T/F_d {load:.9f})")
-    return int((~intact).sum())
+    return int((~intact).sum()), load
 
 
 def test_every_written_state_is_in_equilibrium_below_every_threshold(small):
     restarts = sorted(small.glob("pyrolysis.*.restart"))
     check(len(restarts) == 5, f"{len(restarts)} restart files")
-    broken = [check_equilibrium(small, restart) for restart in restarts]
-    check(broken[-1] == len(read_breaks(small / "breaks.pyrolysis")), "every break recorded")
+    checked = [check_equilibrium(small, restart) for restart in restarts]
+    check(checked[-1][0] == len(read_breaks(small / "breaks.pyrolysis")), "every break recorded")
+    # the end-of-run line reports the final state as the independent check finds it
+    report = re.search(r"the final state: largest residual force (\S+) \(tolerance (\S+)\), the "
+                       r"most loaded intact spring at (\S+) of its threshold",
+                       (small / "log.lammps").read_text())
+    check(report is not None, "the log reports the final state")
+    residual, tolerance, load = (float(v) for v in report.groups())
+    check(residual <= tolerance and abs(load - checked[-1][1]) < 1e-7,
+          f"reported residual {residual:g} <= {tolerance:g}, largest load {load:.9f} "
+          f"(the restart's {checked[-1][1]:.9f})")
 
 
 # Scenes where the solver failed before 24 Dec 2026 (100 x 10, m 2, F0_i 0.1): seed 13's Newton
