@@ -266,8 +266,9 @@ void FixGear::setup(int vflag)
 
 double FixGear::damping_ratio(double omega) const
 {
+  if (damping <= 0.0) return 0.0;    // the same on every rank
   double most = 0.0;
-  for (int i = 0; i < atom->nlocal && damping > 0.0; i++) {
+  for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double mass = atom->rmass ? atom->rmass[i] : atom->mass[atom->type[i]];
     if (mass > 0.0) most = std::max(most, damping / (2.0 * mass * omega));
