@@ -1,5 +1,6 @@
-# Shared by the study scripts (sourced from their folder): one `pyrocrack ensemble` of the flagship
-# deck per value of a deck variable, JOBS ensembles at a time, then the paper's figures.
+# Shared by the study scripts (sourced from their folder): the ensembles of the flagship deck, one
+# per value of a deck variable (run_ensembles: JOBS samples at a time; launch: JOBS ensembles at a
+# time), then the paper's figures (JOBS at a time).
 # NX (fibres per row, default 800), SEEDS (default 1-9), JOBS (default 1), PYROCRACK_BIN.
 set -e
 bin=$(cd "${PYROCRACK_BIN:-../../build/bin}" && pwd)
@@ -18,14 +19,28 @@ launch() {
   return 0
 }
 
-# run_ensembles NAME "VALUES" [ensemble options...]: runs/NAME<value> with -var NAME <value>
+# run_ensembles NAME "VALUES" [ensemble options...]: runs/NAME<value> with -var NAME <value>, one
+# sweep of `pyrocrack ensemble` that runs JOBS samples at a time, drawn from all the ensembles in
+# the order of VALUES (the costliest first keeps both cores busy to the end: one ensemble after
+# the other left a core idle while the last ran alone)
 run_ensembles() {
   name=$1 values=$2
   shift 2
-  for value in $values; do
-    launch --out "runs/$name$value" --var "$name=$value" "$@"
-  done
-  wait
+  "$bin/pyrocrack" ensemble ../pyrolysis/in.pyrolysis --lmp "$bin/lmp" --seeds "$seeds" \
+    --var nx="$nx" --sweep "$name=$(echo $values | tr ' ' ,)" --jobs "$jobs" --out runs "$@"
+}
+
+# in_turn COMMAND...: runs it in the background, JOBS commands at a time; finish_turns waits
+# for them and fails when one failed
+pids=""
+in_turn() {
+  "$@" &
+  pids="$pids $!"
+  [ "$(echo $pids | wc -w)" -lt "$jobs" ] || finish_turns
+}
+finish_turns() {
+  for pid in $pids; do wait "$pid"; done
+  pids=""
 }
 
 # figures NAME "VALUES": crackdist.png, porosity.png (with CSVs) and a snapshot per value of the
@@ -37,14 +52,15 @@ figures() {
     folders="$folders runs/$name$value"
     labels="$labels --label $name=$value"
   done
-  "$bin/pyrocrack" curves $folders $labels --x eps/eps_c --y broken/bonds --y Nseg_t/l \
+  in_turn "$bin/pyrocrack" curves $folders $labels --x eps/eps_c --y broken/bonds --y Nseg_t/l \
     --png crackdist.png --csv crackdist.csv
-  "$bin/pyrocrack" curves $folders $labels --x eps/eps_c --y closed --y open --y porosity \
+  in_turn "$bin/pyrocrack" curves $folders $labels --x eps/eps_c --y closed --y open --y porosity \
     --png porosity.png --csv porosity.csv
   first=$(echo "$seeds" | sed 's/[-,].*//')
   for value in $values; do
     run=runs/$name$value/seed-$first
-    "$bin/pyrocrack" snapshot "$run/dump.pyrolysis.atoms" "snapshot-$name$value.png" \
+    in_turn "$bin/pyrocrack" snapshot "$run/dump.pyrolysis.atoms" "snapshot-$name$value.png" \
       --cracks "$run/dump.pyrolysis.cracks" --bonds "$run/dump.pyrolysis.bonds"
   done
+  finish_turns
 }

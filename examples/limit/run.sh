@@ -3,8 +3,8 @@
 # (800 x 20, m = 4) with -var integrator gear (the deck's dynamics) and quasistatic
 # (run_style quasistatic), SEEDS (default 1-9) each; then analyse.py: the headline numbers of
 # both with their standard errors (results.json) and the figure limit.png. Resumable. NX, SEEDS and
-# JOBS as in ../study.sh (JOBS=2: the two ensembles side by side; the limit takes about two
-# minutes a sample at 800 x 20, its nine one after another: about 18 minutes).
+# JOBS as in ../study.sh (JOBS=2: two samples at a time, the dynamics' first; the limit takes
+# about two minutes a sample at 800 x 20: about 10 minutes for nine seeds).
 cd "$(dirname "$0")"
 SEEDS=${SEEDS:-1-9}
 . ../study.sh

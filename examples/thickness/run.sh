@@ -4,5 +4,6 @@
 # after an interruption. NX, SEEDS and JOBS as in ../study.sh.
 cd "$(dirname "$0")"
 . ../study.sh
-run_ensembles ny "10 20 30 40" --var m=4 "$@"
+# the thickest first (run_ensembles in ../study.sh); the figures in order of thickness
+run_ensembles ny "40 30 20 10" --var m=4 "$@"
 figures ny "10 20 30 40"

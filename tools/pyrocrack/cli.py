@@ -46,9 +46,10 @@ def cmd_thermo(args):
 
 def cmd_ensemble(args):
     variables = ensemble.parse_variables(args.var)
+    sweep = ensemble.parse_sweep(args.sweep) if args.sweep else None
     outcome = ensemble.run_ensemble(args.lmp, args.deck, ensemble.parse_seeds(args.seeds),
                                     args.out, variables, args.np, adopt=args.adopt,
-                                    retry=args.retry)
+                                    retry=args.retry, jobs=args.jobs, sweep=sweep)
     counts = {k: list(outcome.values()).count(k)
               for k in ("ran", "resumed", "skipped", "refused", "failed")}
     print(", ".join(f"{n} {k}" for k, n in counts.items() if n))
@@ -369,8 +370,13 @@ def add_ensemble(sub):
     runs.add_argument("--out", default="runs", help="folder of the samples (default runs)")
     runs.add_argument("--var", action="extend", nargs="+", default=[], metavar="NAME=VALUE",
                       help="deck variables (--var a=1 b=2, or repeated)")
+    runs.add_argument("--sweep", metavar="NAME=VALUE,...", help="one ensemble per value of a "
+                      "deck variable, each in OUT/NAMEvalue (--sweep m=2,4,10: runs/m2, ...), or "
+                      "in OUT with {NAME} replaced by the value (--out runs/m{m}-ny20)")
     runs.add_argument("--np", type=int, default=1, help="MPI ranks per sample (default 1; "
                       "more run under mpirun)")
+    runs.add_argument("--jobs", type=int, default=1, help="samples run at a time (default 1); "
+                      "with --sweep they are drawn from all its ensembles")
     runs.add_argument("--lmp", default=os.environ.get("PYROCRACK_LMP", "lmp"),
                       help="the LAMMPS program (default: $PYROCRACK_LMP, else lmp)")
     runs.add_argument("--adopt", action="store_true", help="take sample folders without a "

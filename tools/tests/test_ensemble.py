@@ -241,6 +241,14 @@ def test_progress_lines_when_stdout_and_stderr_are_pipes(tmp_path):
     # issue 20, item 7: a misspelled variable ran the deck's default
     (["ensemble", "{deck}", "--var", "mm=2", "--out", "{out}"],
      "--var mm: not an index variable of"),
+    (["ensemble", "{deck}", "--sweep", "m", "--out", "{out}"], "--sweep m: expected NAME=VALUE"),
+    (["ensemble", "{deck}", "--sweep", "m=2,,4", "--out", "{out}"], "--sweep m=2,,4: expected"),
+    (["ensemble", "{deck}", "--sweep", "m=2,4,2", "--out", "{out}"], "2 given twice"),
+    (["ensemble", "{deck}", "--sweep", "m=2,4", "--var", "m=4", "--out", "{out}"],
+     "--sweep m: m is also given as --var m=4"),
+    (["ensemble", "{deck}", "--sweep", "mm=2,4", "--out", "{out}"],
+     "--var mm: not an index variable of"),
+    (["ensemble", "{deck}", "--jobs", "0", "--out", "{out}"], "--jobs must be 1 or more, not 0"),
 ])
 def test_command_line_mistakes_are_one_line(tmp_path, capsys, command, message):
     assert cli.main([c.format(deck=deck(tmp_path), out=tmp_path / "runs") for c in command]) == 1
@@ -497,3 +505,81 @@ def test_a_resume_after_a_kill_leaves_every_profile_step_once(tmp_path):
     _, blocks = sample.ave_time_blocks(profile)
     steps = [step for step, _ in blocks]
     assert steps == list(range(0, 1001, 100)), steps
+
+
+class Together(FakeLammps):
+    """A LAMMPS that starts only when `jobs` of them run at once (a barrier): a runner that runs
+    one sample at a time fails every sample."""
+
+    def __init__(self, jobs):
+        super().__init__()
+        import threading
+        self.barrier = threading.Barrier(jobs, timeout=10)
+
+    def __call__(self, cmd, cwd, env, stdout, stderr):
+        self.barrier.wait()
+        return super().__call__(cmd, cwd, env, stdout, stderr)
+
+
+def test_a_sweep_runs_an_ensemble_per_value_jobs_at_a_time(tmp_path, capsys):
+    runner = Together(jobs=2)
+    outcome = run(tmp_path, [1, 2], runner, jobs=2, sweep=("m", ["2", "10"]))
+    assert outcome == {(m, seed): "ran" for m in ("2", "10") for seed in (1, 2)}
+    for m in ("2", "10"):
+        for seed in (1, 2):
+            folder = tmp_path / "runs" / f"m{m}" / f"seed-{seed}"
+            assert (folder / sample.FINISHED).exists()
+            record = json.loads((folder / sample.RECORD).read_text())
+            assert record["variables"] == {"seed": str(seed), "m": m}
+    assert sorted(capsys.readouterr().out.splitlines()) == [
+        "m=10 seed 1: ran", "m=10 seed 2: ran", "m=2 seed 1: ran", "m=2 seed 2: ran"]
+    # the same sweep again skips them all; a sample of the sweep is its ensemble's sample
+    assert set(run(tmp_path, [1, 2], FakeLammps(), jobs=2, sweep=("m", ["2", "10"])).values()) \
+        == {"skipped"}
+    assert ensemble.run_ensemble("lmp", deck(tmp_path), [1], tmp_path / "runs" / "m2",
+                                 {"m": "2"}, popen=FakeLammps()) == {1: "skipped"}
+
+
+def test_a_failed_sample_does_not_stop_the_others_running_at_once(tmp_path, capsys):
+    outcome = run(tmp_path, [1, 2, 3], FakeLammps(fail_seed=2), jobs=2)
+    assert outcome == {1: "ran", 2: "failed", 3: "ran"}
+    assert "seed 2: failed: exit code 1: ERROR: Illegal fix gear command" in \
+        capsys.readouterr().err
+
+
+@pytest.mark.parametrize("signal_name", ["SIGTERM", "SIGINT"])
+def test_a_signal_stops_every_running_lammps(tmp_path, capsys, signal_name):
+    import signal
+    import threading
+
+    number = getattr(signal, signal_name)
+    started = []
+
+    def slow_lammps(cmd, cwd, env, stdout, stderr):
+        process = subprocess.Popen(["sleep", "60"], stdout=stdout, stderr=stderr)
+        started.append(process)
+        if len(started) == 2:
+            threading.Timer(0.5, os.kill, (os.getpid(), number)).start()
+        return process
+
+    with pytest.raises(SystemExit if number == signal.SIGTERM else KeyboardInterrupt) as stop:
+        run(tmp_path, [1, 2, 3], slow_lammps, jobs=2)
+    assert len(started) == 2, "a sample started after the signal"
+    assert all(p.poll() is not None for p in started), "LAMMPS was left running"
+    if number == signal.SIGTERM:
+        assert stop.value.code == 128 + signal.SIGTERM
+        err = capsys.readouterr().err
+        assert "pyrocrack ensemble: stopped by SIGTERM: seed 1, seed 2 interrupted" in err or \
+            "pyrocrack ensemble: stopped by SIGTERM: seed 2, seed 1 interrupted" in err, err
+    for seed in (1, 2, 3):
+        folder = tmp_path / "runs" / f"seed-{seed}"
+        assert not (folder / sample.FINISHED).exists() and not (folder / sample.FAILED).exists()
+    assert signal.getsignal(number) in (signal.SIG_DFL, signal.default_int_handler)
+
+
+def test_a_sweep_names_its_folders_where_out_says(tmp_path):
+    out = tmp_path / "store" / "nx30-m{m}-ny8"
+    outcome = ensemble.run_ensemble("lmp", deck(tmp_path), [1], out, {}, popen=FakeLammps(),
+                                    sweep=("m", ["2", "4"]))
+    assert outcome == {("2", 1): "ran", ("4", 1): "ran"}
+    assert sorted(p.name for p in (tmp_path / "store").iterdir()) == ["nx30-m2-ny8", "nx30-m4-ny8"]

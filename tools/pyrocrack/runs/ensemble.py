@@ -10,6 +10,8 @@ The deck's part (examples/pyrolysis/in.pyrolysis keeps it): it takes `-var seed 
 from `-var resume FILE` when that is a restart file (`run N upto`), and writes restart files
 named name.<step>.restart into the folder it runs in.
 """
+import concurrent.futures
+import functools
 import hashlib
 import json
 import os
@@ -20,7 +22,9 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
+import typing
 
 from .. import InputError
 from ..io import logfile
@@ -304,9 +308,15 @@ def latest_row(log):
 POLL_SECONDS = 1.0    # how often the progress reads the running sample's log
 
 
-def run_lammps(cmd, folder, log, progress, popen):
+class Cancelled(BaseException):
+    """The runner is stopping (a signal or Ctrl-C reached it while samples ran in worker
+    threads): the sample's LAMMPS was stopped, the sample stays resumable."""
+
+
+def run_lammps(cmd, folder, log, progress, popen, cancel=None):
     """Run LAMMPS; while it runs, pass the last row of its log to progress(row).
-    Returns the exit code and the last line LAMMPS or mpirun wrote to stderr."""
+    Returns the exit code and the last line LAMMPS or mpirun wrote to stderr. When the event
+    `cancel` is set (by the thread that took a signal), LAMMPS is stopped and Cancelled raised."""
     with tempfile.TemporaryFile() as stderr:
         process = popen(cmd, cwd=folder, env=mpi_env(), stdout=subprocess.DEVNULL,
                         stderr=stderr)
@@ -316,6 +326,8 @@ def run_lammps(cmd, folder, log, progress, popen):
                     code = process.wait(timeout=POLL_SECONDS)
                     break
                 except subprocess.TimeoutExpired:
+                    if cancel is not None and cancel.is_set():
+                        raise Cancelled() from None
                     progress(latest_row(folder / log))
         except BaseException:
             process.kill()    # an interrupted runner leaves no LAMMPS behind
@@ -338,7 +350,8 @@ def exit_status(code):
 
 
 def run_sample(lmp, deck, seed, out, variables=None, nprocs=1, version=None,
-               popen=subprocess.Popen, progress=lambda row: None, adopt=False, retry=False):
+               popen=subprocess.Popen, progress=lambda row: None, adopt=False, retry=False,
+               cancel=None):
     """Run, resume or skip one sample; returns 'skipped', 'resumed' or 'ran'.
     SampleError when it was refused or failed. A sample is continued with the variables its
     record names (the same settings, perhaps spelled otherwise: 200 for 200.0)."""
@@ -348,13 +361,13 @@ def run_sample(lmp, deck, seed, out, variables=None, nprocs=1, version=None,
     try:
         with sample.Lock(folder):
             return _run_locked_sample(lmp, deck, seed, folder, variables, nprocs, version, popen,
-                                      progress, adopt, retry)
+                                      progress, adopt, retry, cancel)
     except sample.Busy as busy:
         raise SampleError("refused", str(busy)) from None
 
 
 def _run_locked_sample(lmp, deck, seed, folder, variables, nprocs, version, popen, progress,
-                       adopt, retry):
+                       adopt, retry, cancel):
     record = record_of(deck, seed, variables, version or lammps_version(lmp))
     made = check_record(folder, record, adopt, retry)
     variables = {k: v for k, v in made.get("variables", {}).items() if k != "seed"}
@@ -370,7 +383,7 @@ def _run_locked_sample(lmp, deck, seed, folder, variables, nprocs, version, pope
         sample.prepare_resume(folder, step)
         log, resume = sample.resumed_log(step), restart.name
     cmd = sample_command(lmp, deck, seed, variables, nprocs, resume, log)
-    code, stderr = run_lammps(cmd, folder, log, progress, popen)
+    code, stderr = run_lammps(cmd, folder, log, progress, popen, cancel)
     if code != 0:
         reason = sample.error_line(folder / log) or stderr or "no ERROR line in the log"
         why = f"{exit_status(code)}: {reason} (log: {folder / log})"
@@ -428,7 +441,7 @@ class stopped_by_signals:
     SIGNALS = (signal.SIGTERM, signal.SIGHUP)
 
     def __enter__(self):
-        self.seed = None
+        self.running = None    # what runs, in words ('seed 4', or 'm=2 seed 4, m=2 seed 5')
         self.previous = {}
         for number in self.SIGNALS:
             self.previous[number] = signal.signal(number, self._raise)
@@ -443,8 +456,8 @@ class stopped_by_signals:
             signal.signal(number, handler)
         if isinstance(error, Stopped):
             name = signal.Signals(error.signum).name
-            where = f"seed {self.seed} interrupted (rerun the command to resume it)" \
-                if self.seed is not None else "nothing was running"
+            where = f"{self.running} interrupted (rerun the command to resume it)" \
+                if self.running else "nothing was running"
             print(f"pyrocrack ensemble: stopped by {name}: {where}", file=sys.stderr, flush=True)
             raise SystemExit(128 + error.signum)
         return False
@@ -458,25 +471,92 @@ def strain_text(row):
     return f", eps/eps_c {row['eps/eps_c']:.3g}" if "eps/eps_c" in row else ""
 
 
+def row_text(row):
+    return f"step {row['Step']:.0f}{strain_text(row)}"
+
+
+class Planned(typing.NamedTuple):
+    """One sample of a run of the ensemble: its key in the outcome (the seed, or (value, seed)
+    in a sweep), its name in the runner's lines, its ensemble folder and variables."""
+    key: object
+    label: str
+    out: pathlib.Path
+    variables: dict
+    seed: int
+
+
+def parse_sweep(text):
+    """'m=2,4,10' -> ('m', ['2', '4', '10']): one deck variable over several values, an
+    ensemble of the seeds for each."""
+    name, _, values = text.partition("=")
+    values = values.split(",") if values else []
+    if not name or not values or not all(values):
+        raise InputError(f"--sweep {text}: expected NAME=VALUE,VALUE,... (e.g. m=2,4,10)")
+    twice = sorted({v for v in values if values.count(v) > 1})
+    if twice:
+        raise InputError(f"--sweep {text}: {', '.join(twice)} given twice")
+    return name, values
+
+
+def sweep_folder(out, name, value):
+    """The ensemble of value v of the swept NAME: OUT/NAMEv (m=2,4 -> runs/m2, runs/m4), or OUT
+    with {NAME} replaced by v where OUT names it (runs/m{m}-ny20 -> runs/m2-ny20)."""
+    field = "{" + name + "}"
+    if field in str(out):
+        return pathlib.Path(str(out).replace(field, value))
+    return pathlib.Path(out) / f"{name}{value}"
+
+
+def plan(seeds, out, variables, sweep):
+    """The samples in the order they start: every seed of the first swept value first."""
+    if sweep is None:
+        return [Planned(seed, f"seed {seed}", pathlib.Path(out), dict(variables), seed)
+                for seed in seeds]
+    name, values = sweep
+    if name in variables:
+        raise InputError(f"--sweep {name}: {name} is also given as --var {name}="
+                         f"{variables[name]}")
+    return [Planned((value, seed), f"{name}={value} seed {seed}", sweep_folder(out, name, value),
+                    {**variables, name: value}, seed)
+            for value in values for seed in seeds]
+
+
+def run_planned(lmp, deck, planned, nprocs, version, popen, progress, adopt, retry, cancel=None):
+    """One sample: (outcome, the runner's line for it, whether that line is an error's)."""
+    try:
+        outcome = run_sample(lmp, deck, planned.seed, planned.out, planned.variables, nprocs,
+                             version, popen, progress, adopt, retry, cancel)
+        return outcome, f"{planned.label}: {outcome}", False
+    except SampleError as error:
+        return error.outcome, f"{planned.label}: {error}", True
+    except (InputError, OSError) as error:    # a garbled or unreadable file of it
+        return "failed", f"{planned.label}: failed: {error}", True
+
+
 def run_ensemble(lmp, deck, seeds, out, variables=None, nprocs=1, popen=subprocess.Popen,
-                 adopt=False, bar_file=None, retry=False):
-    """Run every seed; returns {seed: 'ran', 'resumed', 'skipped', 'refused' or 'failed'}.
-    A progress bar over the samples (on a terminal) shows the running one's step and
-    eps/eps_c from its log; a line per sample says what became of it. Where bar_file (default
-    stderr) is no terminal, the bar is off and plain lines go there instead: one per finished
-    sample ('pyrocrack ensemble: 3/9 samples done (elapsed 00:42)') and, every PLAIN_SECONDS,
-    the running sample's step and eps/eps_c (with stdout redirected as well, a sample of hours
-    said nothing until it ended)."""
+                 adopt=False, bar_file=None, retry=False, jobs=1, sweep=None):
+    """Run every seed (of every value of `sweep`, (NAME, [values])); returns {seed: 'ran',
+    'resumed', 'skipped', 'refused' or 'failed'} ({(value, seed): ...} for a sweep).
+    `jobs` samples run at a time. A progress bar over the samples (on a terminal) shows the
+    running ones' step and eps/eps_c from their logs; a line per sample says what became of it.
+    Where bar_file (default stderr) is no terminal, the bar is off and plain lines go there
+    instead: one per finished sample ('pyrocrack ensemble: 3/9 samples done (elapsed 00:42)')
+    and, every PLAIN_SECONDS, the running samples' step and eps/eps_c (with stdout redirected as
+    well, a sample of hours said nothing until it ended)."""
     from tqdm import tqdm
 
     if not pathlib.Path(deck).is_file():
         raise InputError(f"{deck}: no such deck")
     if nprocs < 1:
         raise InputError(f"--np must be 1 or more, not {nprocs}")
-    check_variables(deck, variables or {})
-    check_out(out)
+    if jobs < 1:
+        raise InputError(f"--jobs must be 1 or more, not {jobs}")
+    variables = variables or {}
+    planned = plan(seeds, out, variables, sweep)
+    check_variables(deck, planned[0].variables)
+    for folder in sorted({str(p.out) for p in planned}):
+        check_out(folder)
     version = lammps_version(lmp)
-    outcome = {}
     stream = bar_file or sys.stderr
     start = time.monotonic()
 
@@ -484,31 +564,120 @@ def run_ensemble(lmp, deck, seeds, out, variables=None, nprocs=1, popen=subproce
         elapsed = tqdm.format_interval(time.monotonic() - start)
         print(f"pyrocrack ensemble: {text} (elapsed {elapsed})", file=stream, flush=True)
 
-    with tqdm(seeds, unit="sample", file=stream, disable=None,
-              dynamic_ncols=True) as bar, stopped_by_signals() as stop:
-        for done, seed in enumerate(bar):
-            stop.seed = seed
-            said = [time.monotonic()]
+    def run_one(sample_plan, progress, cancel=None):
+        return run_planned(lmp, deck, sample_plan, nprocs, version, popen, progress, adopt,
+                           retry, cancel)
 
-            def progress(row):
-                if not row:
-                    return
+    with tqdm(total=len(planned), unit="sample", file=stream, disable=None,
+              dynamic_ncols=True) as bar, stopped_by_signals() as stop:
+        runner = run_in_turn if jobs == 1 else functools.partial(run_at_once, jobs=jobs)
+        return runner(planned, run_one, bar, plain, stop)
+
+
+def report(bar, plain, outcome, line, is_error, done, total):
+    bar.write(line, file=sys.stderr if is_error else sys.stdout)
+    bar.update()
+    if bar.disable:
+        plain(f"{done}/{total} samples done")
+    return outcome
+
+
+def run_in_turn(planned, run_one, bar, plain, stop):
+    """The samples one after the other, in this thread (where a signal's Stopped stops the
+    running LAMMPS)."""
+    outcome = {}
+    for done, sample_plan in enumerate(planned, 1):
+        stop.running = sample_plan.label
+        said = [time.monotonic()]
+
+        def progress(row):
+            if not row:
+                return
+            if not bar.disable:
+                bar.set_postfix_str(f"{sample_plan.label}: {row_text(row)}")
+            elif time.monotonic() - said[0] >= PLAIN_SECONDS:
+                said[0] = time.monotonic()
+                plain(f"{sample_plan.label}: {row_text(row)}")
+        bar.set_postfix_str(sample_plan.label)
+        outcome[sample_plan.key] = report(bar, plain, *run_one(sample_plan, progress), done,
+                                          len(planned))
+    return outcome
+
+
+class signals_noted:
+    """While the workers run, SIGINT, SIGTERM and SIGHUP are only noted (`numbers`): raised in
+    this thread at any bytecode, they could land inside concurrent.futures' locking and leave a
+    future's lock held, so that its worker never finished (a hang, seen once in the tests)."""
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+
+    def __enter__(self):
+        self.numbers = []
+        self.previous = {n: signal.signal(n, lambda n, frame: self.numbers.append(n))
+                         for n in self.SIGNALS}
+        return self
+
+    def __exit__(self, *error):
+        for number, handler in self.previous.items():
+            signal.signal(number, handler)
+        return False
+
+    def raise_first(self):
+        """The first signal as the runner takes it in turn: Ctrl-C, or Stopped."""
+        if self.numbers[0] == signal.SIGINT:
+            raise KeyboardInterrupt
+        raise Stopped(self.numbers[0])
+
+
+def run_at_once(planned, run_one, bar, plain, stop, jobs):
+    """The samples `jobs` at a time in worker threads, each waiting for its LAMMPS. This thread
+    reports them as they end and shows the running ones' progress; a signal or Ctrl-C sets
+    `cancel`, each worker stops its LAMMPS within a poll (the samples stay resumable), and the
+    signal is raised here once they have."""
+    cancel = threading.Event()
+    rows, lock = {}, threading.Lock()    # label -> the running sample's last row (None: started)
+
+    def work(sample_plan):
+        def progress(row):
+            with lock:
+                rows[sample_plan.label] = row
+        if cancel.is_set():
+            raise Cancelled()
+        progress(None)
+        try:
+            return run_one(sample_plan, progress, cancel)
+        finally:
+            with lock:
+                rows.pop(sample_plan.label, None)
+
+    outcome, said = {}, time.monotonic()
+    with concurrent.futures.ThreadPoolExecutor(jobs) as pool, signals_noted() as noted:
+        pending = {pool.submit(work, p): p for p in planned}
+        try:
+            while pending and not noted.numbers:
+                finished, _ = concurrent.futures.wait(pending, timeout=POLL_SECONDS,
+                                                      return_when=concurrent.futures.FIRST_COMPLETED)
+                for future in finished:
+                    sample_plan = pending.pop(future)
+                    outcome[sample_plan.key] = report(bar, plain, *future.result(),
+                                                      len(outcome) + 1, len(planned))
+                with lock:
+                    running = dict(rows)
+                stop.running = ", ".join(running)
                 if not bar.disable:
-                    bar.set_postfix_str(f"seed {seed}: step {row['Step']:.0f}{strain_text(row)}")
-                elif time.monotonic() - said[0] >= PLAIN_SECONDS:
-                    said[0] = time.monotonic()
-                    plain(f"seed {seed}: step {row['Step']:.0f}{strain_text(row)}")
-            bar.set_postfix_str(f"seed {seed}")
-            try:
-                outcome[seed] = run_sample(lmp, deck, seed, out, variables, nprocs, version,
-                                           popen, progress, adopt, retry)
-                bar.write(f"seed {seed}: {outcome[seed]}", file=sys.stdout)
-            except SampleError as error:
-                outcome[seed] = error.outcome
-                bar.write(f"seed {seed}: {error}", file=sys.stderr)
-            except (InputError, OSError) as error:    # a garbled or unreadable file of it
-                outcome[seed] = "failed"
-                bar.write(f"seed {seed}: failed: {error}", file=sys.stderr)
-            if bar.disable:
-                plain(f"{done + 1}/{len(seeds)} samples done")
+                    bar.set_postfix_str("; ".join(f"{label}: {row_text(row)}" if row else label
+                                                  for label, row in running.items()))
+                elif time.monotonic() - said >= PLAIN_SECONDS:
+                    said = time.monotonic()
+                    for label, row in running.items():
+                        if row:
+                            plain(f"{label}: {row_text(row)}")
+        finally:
+            if pending:    # a signal, or an error in this thread
+                cancel.set()
+                for future in pending:
+                    future.cancel()    # those not started
+                concurrent.futures.wait(pending)
+        if noted.numbers:
+            noted.raise_first()
     return outcome
