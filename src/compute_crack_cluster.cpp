@@ -399,12 +399,13 @@ void ComputeCrackCluster::build_lattice(bigint maxtag, crack::LocalLattice &latt
   lattice.vertex_owned.resize(nall);
   for (int i = 0; i < nall; ++i) lattice.vertex_owned[i] = i < nlocal;
   const bool newton_bond = force->newton_bond;
+  take_map();
   for (int i = 0; i < nall; ++i) {
-    if (atom->map(tag[i]) != i) continue;
+    if (local_index(tag[i]) != i) continue;
     for (int m = 0; m < nstored[i]; ++m) {
       const tagint partner = stored_partner[i][m];
       if (!newton_bond && partner < tag[i]) continue;
-      const int j = atom->map(partner);
+      const int j = local_index(partner);
       if (j < 0) {
         if (i < nlocal)
           error->one(FLERR, "Compute crack/cluster: bond atom {} of atom {} is missing", partner,

@@ -361,11 +361,12 @@ void ComputePlyLoad::deposit_owned_springs(double *sums)
   const int *mask = atom->mask;
   const tagint *tag = atom->tag;
   const bool newton_bond = force->newton_bond;
+  take_map();
   for (int i = 0; i < atom->nlocal; ++i) {
     for (int m = 0; m < atom->num_bond[i]; ++m) {
       const tagint partner = atom->bond_atom[i][m];
       if (!newton_bond && partner < tag[i]) continue;
-      const int j = atom->map(partner);
+      const int j = local_index(partner);
       if (j < 0)
         error->one(FLERR, "Compute ply/load: bond atom {} of atom {} is missing", partner, tag[i]);
       const int type = atom->bond_type[i][m];
@@ -431,10 +432,11 @@ void ComputePlyLoad::deposit_profile(int i, int j, int type)
   };
 
   const double carried = load::axial_force(springs->tension(type, r), delta[0], r) / scale;
-  bins.for_each_overlap(xa, xb, [&](int b, double f) {
-    add(PROFILE_SUMS * b + P_CARRIED, carried * f);
-  });
-  if (load::is_horizontal(delta[0], delta[1])) {
+  if (!load::is_horizontal(delta[0], delta[1])) {
+    bins.for_each_overlap(xa, xb, [&](int b, double f) {
+      add(PROFILE_SUMS * b + P_CARRIED, carried * f);
+    });
+  } else {
     const double undamaged =
         load::undamaged_tension(springs->spring_stiffness(spring), r0, l0) / scale;
     const double middle = 0.5 * (xa + xb);
@@ -444,7 +446,10 @@ void ComputePlyLoad::deposit_profile(int i, int j, int type)
     const double strain = load::span_strain(xb - xa, r0);
     const double shrinkage = load::free_shrinkage(r0, l0);
     const int row = rows.of(atom->x[from][1] + 0.5 * delta[1]);
+    // the carried force and the row's sums over the same span: one pass over its bins (the sums
+    // are integers: their order does not change them)
     bins.for_each_overlap(xa, xb, [&](int b, double f) {
+      add(PROFILE_SUMS * b + P_CARRIED, carried * f);
       add(profile_index(row, b, R_STRAIN), strain * f);
       add(profile_index(row, b, R_SHRINKAGE), shrinkage * f);
       add(profile_index(row, b, R_COVERED), f);

@@ -135,12 +135,16 @@ class ExactSums {
   void reset(int n, double quantum_)
   {
     quantum = quantum_;
+    int exponent;
+    // a power of two's inverse is exact: multiplying by it gives the quotient's bits, at a
+    // fraction of a division's cost (the profile takes a few per spring)
+    per_unit = std::frexp(quantum, &exponent) == 0.5 ? 1.0 / quantum : 0.0;
     sums.assign(n, 0);
   }
   // false when the term is too large for the integers (only a nonsensical quantum does that)
   bool add(int i, double value)
   {
-    const double units = std::nearbyint(value / quantum);
+    const double units = std::nearbyint(per_unit != 0.0 ? value * per_unit : value / quantum);
     if (!(std::fabs(units) < 0x1.0p61)) return false;
     sums[i] += (std::int64_t) units;
     return true;
@@ -151,6 +155,7 @@ class ExactSums {
 
  private:
   double quantum = 1.0;
+  double per_unit = 1.0;    // 1 / quantum where that is exact, else 0
   std::vector<std::int64_t> sums;
 };
 

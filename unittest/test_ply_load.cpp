@@ -118,6 +118,24 @@ TEST(PlyLoadExactSums, OrderDoesNotChangeTheBits)
   EXPECT_FALSE(tiny.add(0, 1.0));    // beyond the integers: refused, not wrapped
 }
 
+// each term rounded to the quantum's multiples as value / quantum rounds it, with a power of two
+// (the compute's 2^-40, taken by a multiplication) and with any other quantum
+TEST(PlyLoadExactSums, EachTermRoundsAsItsQuotient)
+{
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  for (const double quantum : {0x1.0p-40, 0x1.0p-3, 0x1.0p-40 * 1e6, 0.1}) {
+    for (int trial = 0; trial < 2000; ++trial) {
+      const double term = value(rng) * std::pow(10.0, (int) (value(rng) * 6));
+      ExactSums sums;
+      sums.reset(1, quantum);
+      ASSERT_TRUE(sums.add(0, term));
+      ASSERT_EQ(sums.raw()[0], (std::int64_t) std::nearbyint(term / quantum))
+          << "term " << term << ", quantum " << quantum;
+    }
+  }
+}
+
 namespace {
 
 // a profile of `segments` relaxed (e = -1) stretches of `length` bins between openings that take
