@@ -1,12 +1,41 @@
 # Shared by the study scripts (sourced from their folder): the ensembles of the flagship deck, one
 # per value of a deck variable (run_ensembles: JOBS samples at a time; launch: JOBS ensembles at a
 # time), then the paper's figures (JOBS at a time).
-# NX (fibres per row, default 800), SEEDS (default 1-9), JOBS (default 1), PYROCRACK_BIN.
+# NX (fibres per row, default 800), SEEDS (default 1-9), JOBS (default 1), PYROCRACK_BIN, RUNS
+# (the store of the disorder and thickness studies' samples, default examples/runs).
 set -e
 bin=$(cd "${PYROCRACK_BIN:-../../build/bin}" && pwd)
 nx=${NX:-800}
 seeds=${SEEDS:-1-9}
 jobs=${JOBS:-1}
+runs=${RUNS:-../runs}
+
+# scene_folder M NY [deck options...]: the store's ensemble of the flagship scene at nx, m and ny,
+# shared by the studies (the disorder study's m = 4 is the thickness study's ny = 20: run once);
+# deck options a study was given make a folder of their own, named by their hash
+scene_folder() {
+  m=$1 ny=$2
+  shift 2
+  tag=""
+  [ $# -eq 0 ] || tag=-$(printf '%s\n' "$@" | sha256sum | cut -c1-8)
+  echo "$runs/nx$nx-m$m-ny$ny$tag"
+}
+
+# run_scenes NAME "VALUES" OTHER=VALUE [deck options...]: the store's ensembles over m or ny (NAME,
+# its VALUES), the other one fixed, as one sweep of `pyrocrack ensemble` that runs JOBS samples at
+# a time drawn from all of them (the costliest first keeps both cores busy to the end)
+run_scenes() {
+  name=$1 values=$2 other=$3
+  shift 3
+  case "$name" in
+    m) out=$(scene_folder "{m}" "${other#ny=}" "$@") ;;
+    ny) out=$(scene_folder "${other#m=}" "{ny}" "$@") ;;
+    *) echo "study.sh: run_scenes sweeps m or ny, not $name" >&2; exit 1 ;;
+  esac
+  "$bin/pyrocrack" ensemble ../pyrolysis/in.pyrolysis --lmp "$bin/lmp" --seeds "$seeds" \
+    --var nx="$nx" --var "$other" --sweep "$name=$(echo $values | tr ' ' ,)" --jobs "$jobs" \
+    --out "$out" "$@"
+}
 
 # launch [ensemble options...]: one `pyrocrack ensemble` of the flagship deck in the background,
 # waiting for the running ones after every JOBS of them (`wait` for the last ones)
@@ -43,13 +72,14 @@ finish_turns() {
   pids=""
 }
 
-# figures NAME "VALUES": crackdist.png, porosity.png (with CSVs) and a snapshot per value of the
-# first seed
+# figures NAME "VALUES" [FOLDERS]: crackdist.png, porosity.png (with CSVs) and a snapshot per value
+# of the first seed, from the ensembles runs/NAME<value> or FOLDERS with {NAME} replaced by each
+# value
 figures() {
-  name=$1 values=$2
+  name=$1 values=$2 template=${3:-runs/$name\{$name\}}
   folders="" labels=""
   for value in $values; do
-    folders="$folders runs/$name$value"
+    folders="$folders $(echo "$template" | sed "s/{$name}/$value/")"
     labels="$labels --label $name=$value"
   done
   in_turn "$bin/pyrocrack" curves $folders $labels --x eps/eps_c --y broken/bonds --y Nseg_t/l \
@@ -58,7 +88,7 @@ figures() {
     --png porosity.png --csv porosity.csv
   first=$(echo "$seeds" | sed 's/[-,].*//')
   for value in $values; do
-    run=runs/$name$value/seed-$first
+    run=$(echo "$template" | sed "s/{$name}/$value/")/seed-$first
     in_turn "$bin/pyrocrack" snapshot "$run/dump.pyrolysis.atoms" "snapshot-$name$value.png" \
       --cracks "$run/dump.pyrolysis.cracks" --bonds "$run/dump.pyrolysis.bonds"
   done

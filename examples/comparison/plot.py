@@ -18,11 +18,14 @@ a datasheet value, not the paper's); the two abscissae of (a) are different stra
 simulation's matrix shrinkage over the springs' critical strain, the MMD's ply misfit over the
 resin's strain at break), put on one axis as the paper does.
 
-Usage: /usr/bin/python3 examples/comparison/plot.py [--disorder examples/disorder/runs]
-       [--thickness examples/thickness/runs] [--png docs/figures/comparison.png]
+Usage: /usr/bin/python3 examples/comparison/plot.py [--runs examples/runs]
+       [--png docs/figures/comparison.png]
+(--runs: the store of the disorder and thickness studies, examples/study.sh: the ensembles
+nx800-m<m>-ny20 and nx800-m4-ny<ny>)
 """
 import argparse
 import pathlib
+import re
 import sys
 
 import numpy as np
@@ -82,8 +85,8 @@ def mmd_curves(outer, thicknesses=THICKNESSES_MM, eps_max=6.2, steps=1500):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--disorder", default=str(TOP / "examples" / "disorder" / "runs"))
-    parser.add_argument("--thickness", default=str(TOP / "examples" / "thickness" / "runs"))
+    parser.add_argument("--runs", default=str(TOP / "examples" / "runs"),
+                        help="the studies' store of samples (examples/study.sh)")
     parser.add_argument("--png", default=str(TOP / "docs" / "figures" / "comparison.png"))
     args = parser.parse_args()
     import matplotlib
@@ -100,7 +103,7 @@ def main():
                 "equal 0° plies; x = misfit / ε_c")
     colours = {"2": "tab:orange", "4": "tab:blue", "10": "tab:green"}
     for m, colour in colours.items():
-        folder = pathlib.Path(args.disorder) / f"m{m}"
+        folder = pathlib.Path(args.runs) / f"nx800-m{m}-ny20"
         if not folder.is_dir():
             continue
         grid, mean, error, n = simulation_curve(folder)
@@ -116,11 +119,13 @@ def main():
     strain.legend(fontsize=7.5, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=1)
     strain.grid(alpha=0.3)
 
-    study = pathlib.Path(args.thickness)
+    thickness = re.compile(r"nx800-m4-ny(\d+)")
+    found = {int(match.group(1)): folder for folder in pathlib.Path(args.runs).iterdir()
+             if (match := thickness.fullmatch(folder.name))}
     rows, means, errors, free, free_errors = [], [], [], [], []
-    for folder in sorted(study.glob("ny*"), key=lambda p: int(p.name[2:])):
+    for ny, folder in sorted(found.items()):
         mean, error = saturation(folder)
-        rows.append(int(folder.name[2:]))
+        rows.append(ny)
         means.append(mean)
         errors.append(error)
         mean, error = rule_free_saturation(folder)

@@ -24,25 +24,32 @@ def examples(tmp_path):
     return tmp_path
 
 
-@pytest.mark.parametrize("study, folders", [
-    ("disorder", ["m2", "m4", "m10"]),
-    ("thickness", ["ny10", "ny20", "ny30", "ny40"]),
-])
-def test_reduced_study_runs_and_draws_its_figures(build, examples, study, folders):
+def test_reduced_studies_share_their_samples_and_draw_their_figures(build, examples):
+    """The disorder study, then the thickness study: each ends with its figures, both keep their
+    samples in one store, and the thickness study's ny = 20 is the disorder study's m = 4,
+    skipped (run once: issue 30's 54 distinct runs of 63)."""
     # the disorder study fixes ny itself (NY, default 20): a --var ny would be given twice
     # the scripts' pyrocrack and analyse.py import the checkout's tools: no __pycache__ there
-    env = dict(os.environ, PYROCRACK_BIN=str(build / "bin"), NX="30", NY="8", SEEDS="1-2",
+    env = dict(os.environ, PYROCRACK_BIN=str(build / "bin"), NX="30", NY="20", SEEDS="1-2",
                PYTHONDONTWRITEBYTECODE="1")
-    subprocess.run(["sh", str(examples / study / "run.sh"), *SMALL], env=env, check=True,
-                   stdout=subprocess.DEVNULL)
-    for folder in folders:
+    said = {}
+    for study in ("disorder", "thickness"):
+        said[study] = subprocess.run(["sh", str(examples / study / "run.sh"), *SMALL], env=env,
+                                     check=True, capture_output=True, text=True).stdout
+    scenes = sorted(p.name.rsplit("-", 1)[0] for p in (examples / "runs").iterdir())
+    assert scenes == sorted(["nx30-m2-ny20", "nx30-m4-ny20", "nx30-m10-ny20", "nx30-m4-ny10",
+                             "nx30-m4-ny30", "nx30-m4-ny40"])
+    for folder in (examples / "runs").iterdir():
         for seed in (1, 2):
-            assert (examples / study / "runs" / folder / f"seed-{seed}" / "finished").exists()
-    for png in ("crackdist.png", "porosity.png", f"snapshot-{folders[0]}.png"):
-        assert (examples / study / png).stat().st_size > 10000
-    with open(examples / study / "crackdist.csv") as handle:
-        rows = list(csv.reader(handle))
-    assert len(rows) > 5 and any("Nseg_t/l" in column for column in rows[0])
+            assert (folder / f"seed-{seed}" / "finished").exists()
+    assert "m=4 seed 1: ran" in said["disorder"]
+    assert "ny=20 seed 1: skipped" in said["thickness"] and "ny=10 seed 1: ran" in said["thickness"]
+    for study, first in (("disorder", "m2"), ("thickness", "ny10")):
+        for png in ("crackdist.png", "porosity.png", f"snapshot-{first}.png"):
+            assert (examples / study / png).stat().st_size > 10000
+        with open(examples / study / "crackdist.csv") as handle:
+            rows = list(csv.reader(handle))
+        assert len(rows) > 5 and any("Nseg_t/l" in column for column in rows[0])
 
 
 def test_partition_mode_gives_the_ensemble_runner_samples(build, examples):
