@@ -37,6 +37,7 @@
 #include "force.h"
 #include "group.h"
 #include "memory.h"
+#include "neighbor.h"
 #include "update.h"
 
 #include "pyrocrack_crack_graph.h"
@@ -198,8 +199,9 @@ void ComputeCrackCluster::require_rhombus_ghosts()
 
 void ComputeCrackCluster::setup()
 {
-  // a new run may follow displace_atoms or set at the same timestep
+  // a new run may follow displace_atoms or set at the same timestep, or group and create_bonds
   analysed_step = -1;
+  work.lattice.topology = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -387,14 +389,21 @@ void ComputeCrackCluster::gather_ghost_bonds()
 ------------------------------------------------------------------------- */
 
 void ComputeCrackCluster::build_lattice(bigint maxtag, crack::LocalLattice &lattice,
-                                        std::vector<int> &edge_type) const
+                                        std::vector<int> &edge_type)
 {
+  const Workspace::Key key = lattice_key(maxtag);
+  if (lattice.topology != 0 && key == work.built_from) {
+    refresh_edge_types(lattice, edge_type);
+    return;
+  }
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const tagint *tag = atom->tag;
   const int *mask = atom->mask;
   lattice.clear();
   edge_type.clear();
+  work.edge_slot.clear();
+  work.may_crack.clear();
   lattice.join_rhombus = join_rhombus;
   lattice.vertex_owned.resize(nall);
   for (int i = 0; i < nall; ++i) lattice.vertex_owned[i] = i < nlocal;
@@ -412,17 +421,51 @@ void ComputeCrackCluster::build_lattice(bigint maxtag, crack::LocalLattice &latt
                      tag[i]);
         continue;
       }
-      const int type = stored_type[i][m];
-      const int cls = class_of(type);
       const unsigned reached = boundary_rows_of(mask[i] | mask[j]);
       if (span_rule == SPAN_REACH) lattice.reaches.push_back(reached);
       lattice.edges.push_back({i, j});
       lattice.keys.push_back(crack::edge_key(tag[i], partner, maxtag));
-      lattice.crack.push_back(cls == MATRIX_BROKEN && (mask[i] & groupbit) &&
-                              (mask[j] & groupbit) && !(span_rule == SPAN_REACH && reached));
       lattice.owned.push_back(i < nlocal);
-      edge_type.push_back(type);
+      work.edge_slot.push_back({i, m});
+      work.may_crack.push_back((mask[i] & groupbit) && (mask[j] & groupbit) &&
+                               !(span_rule == SPAN_REACH && reached));
     }
+  }
+  lattice.crack.resize(lattice.edges.size());
+  edge_type.resize(lattice.edges.size());
+  refresh_edge_types(lattice, edge_type);
+  lattice.rebuilt();
+  work.built_from = key;
+}
+
+/* ----------------------------------------------------------------------
+   what the lattice is built from: the atoms this rank sees as LAMMPS last indexed them (a
+   neighbour list build is where atoms move between ranks, are sorted and ghosts are made) and
+   their stored bonds (count and partners: fixes that make or delete bonds)
+------------------------------------------------------------------------- */
+
+ComputeCrackCluster::Workspace::Key ComputeCrackCluster::lattice_key(bigint maxtag) const
+{
+  Workspace::Key key{neighbor->ncalls, maxtag, 0, 0, atom->nlocal, atom->nghost};
+  for (int i = 0; i < atom->nlocal + atom->nghost; ++i) {
+    key.stored_bonds += nstored[i];
+    for (int m = 0; m < nstored[i]; ++m) key.partner_sum += stored_partner[i][m];
+  }
+  return key;
+}
+
+/* ----------------------------------------------------------------------
+   each edge's bond type and crack flag from its stored bond now (springs break into other types)
+------------------------------------------------------------------------- */
+
+void ComputeCrackCluster::refresh_edge_types(crack::LocalLattice &lattice,
+                                             std::vector<int> &edge_type) const
+{
+  for (std::size_t e = 0; e < lattice.edges.size(); ++e) {
+    const auto &slot = work.edge_slot[e];
+    const int type = stored_type[slot[0]][slot[1]];
+    edge_type[e] = type;
+    lattice.crack[e] = work.may_crack[e] && class_of(type) == MATRIX_BROKEN;
   }
 }
 
@@ -652,7 +695,7 @@ double ComputeCrackCluster::memory_usage()
 double ComputeCrackCluster::Workspace::memory_usage() const
 {
   using crack::bytes_of;
-  return lattice.memory_usage() + bytes_of(edge_type) + bytes_of(ymid) + cracks.memory_usage() +
-      network.memory_usage() + bytes_of(member) + bytes_of(intact) + bytes_of(tag) +
-      bytes_of(vertex_sides) + bytes_of(merged.cracks);
+  return lattice.memory_usage() + bytes_of(edge_type) + bytes_of(ymid) + bytes_of(edge_slot) +
+      bytes_of(may_crack) + cracks.memory_usage() + network.memory_usage() + bytes_of(member) +
+      bytes_of(intact) + bytes_of(tag) + bytes_of(vertex_sides) + bytes_of(merged.cracks);
 }

@@ -96,6 +96,21 @@ class ComputeCrackCluster : public ComputePly {
     // the last analysis's pieces (owned by `cracks`) and cracks across ranks, for the local rows
     const pyrocrack::crack::LocalPieces *pieces = nullptr;
     pyrocrack::crack::MergedCracks merged;
+    // what the lattice was built from, and per edge the stored bond it is (atom, slot) and
+    // whether it is a crack once broken: a lattice whose springs only broke is refreshed from
+    // these instead of rebuilt (the analysis's largest part once)
+    struct Key {
+      bigint neighbor_builds, maxtag, stored_bonds, partner_sum;
+      int nlocal, nghost;
+      bool operator==(const Key &o) const
+      {
+        return neighbor_builds == o.neighbor_builds && maxtag == o.maxtag &&
+            stored_bonds == o.stored_bonds && partner_sum == o.partner_sum && nlocal == o.nlocal &&
+            nghost == o.nghost;
+      }
+    } built_from{};
+    std::vector<std::array<int, 2>> edge_slot;
+    std::vector<char> may_crack;
     double memory_usage() const;
   } work;
 
@@ -105,7 +120,10 @@ class ComputeCrackCluster : public ComputePly {
   void analyse();
   void gather_ghost_bonds();
   void build_lattice(bigint maxtag, pyrocrack::crack::LocalLattice &lattice,
-                     std::vector<int> &edge_type) const;
+                     std::vector<int> &edge_type);
+  Workspace::Key lattice_key(bigint maxtag) const;
+  void refresh_edge_types(pyrocrack::crack::LocalLattice &lattice,
+                          std::vector<int> &edge_type) const;
   void measure_owned_springs(pyrocrack::crack::LocalLattice &lattice,
                              const std::vector<int> &edge_type, std::vector<double> &ymid,
                              double *sums);

@@ -282,6 +282,14 @@ struct LocalLattice {
   std::vector<unsigned> reaches;
   // join rhombus: two crack tips one intact spring apart are one crack (join_tip_across)
   bool join_rhombus = false;
+  // which vertices and edges these are: a number new with every lattice (rebuilt()), the same
+  // while only the edges' crack flags change (what a break does), 0 when unknown
+  std::uint64_t topology = 0;
+  void rebuilt()
+  {
+    static std::uint64_t last = 0;
+    topology = ++last;
+  }
 
   double memory_usage() const
   {
@@ -292,6 +300,7 @@ struct LocalLattice {
   // empty, keeping the storage for the next analysis
   void clear()
   {
+    topology = 0;
     vertex_owned.clear();
     edges.clear();
     keys.clear();
@@ -377,6 +386,7 @@ class PieceFinder {
 
  private:
   Adjacency adjacency;
+  std::uint64_t adjacency_topology = 0;    // the lattice's topology the adjacency lists are of
   UnionFind sets;
   std::vector<char> link;    // per edge (cracks) or per vertex (network): links to other ranks
   std::vector<unsigned> reached;
@@ -395,7 +405,11 @@ class PieceFinder {
 inline const LocalPieces &PieceFinder::crack_pieces(const LocalLattice &lat)
 {
   const int nedge = (int) lat.edges.size();
-  adjacency.rebuild((int) lat.vertex_owned.size(), lat.edges);
+  // the lists depend on the edges alone: a lattice whose springs only broke keeps them
+  if (lat.topology == 0 || lat.topology != adjacency_topology) {
+    adjacency.rebuild((int) lat.vertex_owned.size(), lat.edges);
+    adjacency_topology = lat.topology;
+  }
   sets.reset(nedge);
   link.assign(nedge, 0);
   reached.assign(nedge, 0u);

@@ -5,9 +5,12 @@
 // unittest/mpi/test_crack_cluster_ranks.py.
 #include "lammps_test.h"
 
+#include "atom.h"
 #include "compute.h"
+#include "fix.h"
 #include "modify.h"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace LAMMPS_NS;
@@ -219,6 +222,53 @@ TEST_F(ComputeCrackClusterTest, ReusedStorageGivesWhatAFreshComputeGives)
     command("uncompute fresh");
     command("uncompute fresh_load");
   }
+}
+
+// The compute keeps the lattice between analyses while only springs break: atoms sorted by
+// LAMMPS between two analyses (a neighbour list build) make it build the lattice anew. Moving
+// atoms sorted on every step give the cracks that the same motion unsorted gives (to rounding:
+// the forces add in another order), where a lattice kept from before a sort would pair the
+// wrong atoms (the springs cut by a displacement, then made unbreakable: the motion alone
+// changes the cracks).
+TEST_F(ComputeCrackClusterTest, FollowsAtomsSortedBetweenAnalyses)
+{
+  std::vector<double> seen[2];
+  bool sorted[2];
+  for (int sort : {1, 0}) {
+    command("clear");
+    lattice(true, 0.0, 1.0);
+    commands(R"(
+      region east block 5.7 INF INF INF INF INF units box
+      group east region east
+      displace_atoms east move 0.3 0 0 units box
+      run 1 post no
+      bond_coeff 1 spring 100 1e9 4 1.0 0.4 broken 2
+      neigh_modify every 1 delay 0 check no
+      velocity all create 5.0 4928 loop geom
+      velocity all set NULL 0.0 NULL
+      fix along_x all setforce NULL 0.0 NULL
+      fix move all nve
+      timestep 0.02
+      compute cc all crack/cluster top top bottom bottom
+      thermo 1
+      thermo_style custom step c_cc[2] c_cc[4] c_cc[9]
+      fix seen all vector 1 c_cc[2] c_cc[4] c_cc[9] c_cc[13]
+    )");
+    command(sort ? "atom_modify sort 1 0.4" : "atom_modify sort 0 0.0");
+    const std::vector<tagint> before(lmp->atom->tag, lmp->atom->tag + lmp->atom->nlocal);
+    command("run 12 post no");
+    sorted[sort] = !std::equal(before.begin(), before.end(), lmp->atom->tag);
+    Fix *record = lmp->modify->get_fix_by_id("seen");
+    for (int row = 0; row < 12; ++row)
+      for (int column = 0; column < 4; ++column)
+        seen[sort].push_back(record->compute_array(row, column));
+  }
+  ASSERT_TRUE(sorted[1] && !sorted[0]);
+  EXPECT_GT(seen[1][4 * 11], 0.0);        // broken springs
+  EXPECT_GT(seen[1][4 * 11 + 2], 0.0);    // crack area
+  for (std::size_t n = 0; n < seen[0].size(); ++n)
+    EXPECT_NEAR(seen[1][n], seen[0][n], 1e-9 * (1.0 + std::fabs(seen[0][n])))
+        << "step " << n / 4 + 1 << ", column " << n % 4;
 }
 
 TEST_F(ComputeCrackClusterTest, OutputKindsAndUserLengths)
