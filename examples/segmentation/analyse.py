@@ -66,12 +66,12 @@ def compute_count(rows):
 class DumpProfile:
     """The ply's rows' strain and its load per bin at one dump step, from the dumps (the Python
     reference, tools/pyrocrack/analysis/ply_load.py), to count the cracks by relief with any
-    thresholds, inclination and bin width."""
+    thresholds, inclination and bin width. lattice: dump.lattice_at's positions, pairs and
+    types; box: the atom dump's x bounds."""
 
-    def __init__(self, seed, step, eps, laws, width=1.0):
-        _, positions, pairs, types = dump.lattice_at(seed / "dump.pyrolysis.atoms",
-                                                     seed / "dump.pyrolysis.bonds", step)
-        lo, hi = [float(v) for v in atoms_box(seed / "dump.pyrolysis.atoms")]
+    def __init__(self, lattice, box, eps, laws, width=1.0):
+        positions, pairs, types = lattice
+        lo, hi = box
         count = max(1, math.floor((hi - lo) / width + 0.5))
         self.lo, self.width = lo, (hi - lo) / count
         edges = lo + self.width * np.arange(count + 1)
@@ -92,32 +92,31 @@ class DumpProfile:
         present = np.flatnonzero(cover.sum(axis=1) > 0)
         self.first, self.last = int(present[0]), int(present[-1])
         self.load = np.where(cover.sum(axis=0) > 0, load, 0.0)
+        # the cuts' openings, read once for all the counts below
+        self.cuts = ply_load.InclinedCuts(self.strain, self.shrinkage, self.load, self.lo,
+                                          self.width, self.first, self.last)
 
     def count(self, relaxed=0.5, share=0.5, cut=0.5, incline=60.0):
         """The count with these thresholds; with incline 0, as the compute's incline 0, the
         rows are not kept and the halves not looked at (keyword through)."""
         shifts = ply_load.max_shift(math.radians(incline), self.first, self.last, self.rows[1],
                                     self.width)
-        return len(ply_load.inclined_relief_cracks(self.strain, self.shrinkage, self.load, self.lo,
-                                                   self.width, self.first, self.last, shifts,
-                                                   relaxed, share, cut, through=incline > 0))
+        return len(self.cuts.cracks(shifts, relaxed, share, cut, through=incline > 0))
 
 
 def atoms_box(path):
     with open(path) as handle:
         for line in handle:
             if line.startswith("ITEM: BOX BOUNDS"):
-                return next(handle).split()[:2]
+                return [float(v) for v in next(handle).split()[:2]]
     raise ValueError(f"{path}: no BOX BOUNDS")
 
 
-def topology_measures(seed, step, rows):
+def topology_measures(lattice, rows):
     """The through-bands of the bond topology at a dump step (their number at the default
     thresholds and the least and most over TOPOLOGY_VARIANTS) and the audit of the compute's
     counted cracks (the profile block `rows`) against them."""
-    _, positions, pairs, kind = dump.lattice_at(seed / "dump.pyrolysis.atoms",
-                                                seed / "dump.pyrolysis.bonds", step)
-    profile = through_bands.holding(positions, pairs, kind)
+    profile = through_bands.holding(*lattice)
     bands = through_bands.bands_in(profile)
     variants = [len(through_bands.bands_in(profile, f, p).groups) for f, p in TOPOLOGY_VARIANTS]
     counted = [(lo, hi) for lo, hi, _, _ in ply_load.crack_runs(rows)]
@@ -151,11 +150,14 @@ def sample_measures(seed, nx, ny, with_cuts=True):
     out["name"] = seed.name
     every = list(profile)[1] if len(profile) > 1 else 1
     cut_steps = {k * every for k in CUT_DUMPS}
+    lattices = dump.Lattices(seed / "dump.pyrolysis.atoms", seed / "dump.pyrolysis.bonds")
+    box = atoms_box(seed / "dump.pyrolysis.atoms")
     for step, rows in profile.items():
         if step == 0 or step > steps[-1]:
             continue
         counted = compute_count(rows)
-        reference = DumpProfile(seed, step, at("eps", step), laws)
+        lattice = lattices.at(step)[1:]
+        reference = DumpProfile(lattice, box, at("eps", step), laws)
         recount = reference.count()
         if recount != counted:
             out["disagree"].append((step, counted, recount))
@@ -171,15 +173,13 @@ def sample_measures(seed, nx, ny, with_cuts=True):
         out["vertical"].append(reference.count(incline=0.0) * per)
         out["incline30"].append(reference.count(incline=30.0) * per)
         out["dips"].append(int(np.sum(ply_load.relief_dips(np.nan_to_num(rows[:, 1]))[2])) * per)
-        out["wide"].append(DumpProfile(seed, step, at("eps", step), laws, 2.0).count() * per)
+        out["wide"].append(DumpProfile(lattice, box, at("eps", step), laws, 2.0).count() * per)
         cut = math.nan
         if with_cuts and step in cut_steps:
-            _, xs, holding, _, _ = cuts.analyse(seed / "dump.pyrolysis.atoms",
-                                                seed / "dump.pyrolysis.bonds", step,
-                                                pitch=max(1.0, round(0.1 * t)))
+            xs, holding, _, _ = cuts.analyse_lattice(*lattice, pitch=max(1.0, round(0.1 * t)))
             cut = len(cuts.crack_bands(xs, holding, 0.25)) * per
         out["cuts"].append(cut)
-        topology = topology_measures(seed, step, rows)
+        topology = topology_measures(lattice, rows)
         out["topology"].append(topology["bands"] * per)
         out["topology_low"].append(topology["low"] * per)
         out["topology_high"].append(topology["high"] * per)
@@ -211,10 +211,15 @@ def mean_and_error(values):
     return mean, error
 
 
-def ensemble(folder, nx, ny, with_cuts=True):
-    # finished samples only (a failed or interrupted one has no final data file)
-    samples = [sample_measures(seed, nx, ny, with_cuts)
-               for seed in sorted(folder.glob("seed-*")) if (seed / "pyrolysis.final.data").is_file()]
+def finished_samples(folder):
+    """The samples of an ensemble that finished (a failed or interrupted one has no final data
+    file)."""
+    return [seed for seed in sorted(folder.glob("seed-*"))
+            if (seed / "pyrolysis.final.data").is_file()]
+
+
+def ensemble(samples):
+    """The means and standard errors over an ensemble's sample_measures."""
     if not samples:
         return None
     size = min(len(s["step"]) for s in samples)
@@ -371,7 +376,7 @@ def main():
     parser.add_argument("--figures", default=str(TOP / "docs" / "figures"))
     parser.add_argument("--nx", type=int, default=800)
     parser.add_argument("--no-cuts", action="store_true", help="skip pyrocrack cuts (slow)")
-    parser.add_argument("--jobs", type=int, default=2, help="ensembles analysed at once")
+    parser.add_argument("--jobs", type=int, default=2, help="samples analysed at once")
     parser.add_argument("--plot-only", action="store_true",
                         help="redraw the figures from results.json, analyse nothing")
     args = parser.parse_args()
@@ -381,13 +386,17 @@ def main():
         plot(json.loads(saved.read_text()), figures)
         return
     runs = pathlib.Path(args.runs)
-    jobs = [(runs / f"m{m}-ny{ny}", args.nx, ny, not args.no_cuts)
-            for m in MS for ny in NYS if (runs / f"m{m}-ny{ny}").is_dir()]
+    ensembles = {(m, ny): finished_samples(runs / f"m{m}-ny{ny}") for m in MS for ny in NYS}
+    # the thickest plies first: they take longest, and the last samples done are short ones
+    jobs = sorted(((seed, args.nx, ny, not args.no_cuts)
+                   for (_, ny), seeds in ensembles.items() for seed in seeds),
+                  key=lambda job: -job[2])
     with multiprocessing.Pool(args.jobs) as pool:
-        done = pool.starmap(ensemble, jobs)
+        done = dict(zip((job[0] for job in jobs),
+                        pool.starmap(sample_measures, jobs, chunksize=1)))
     results = {}
-    for (folder, _, ny, _), res in zip(jobs, done):
-        m = int(folder.name.split("-")[0][1:])
+    for (m, ny), seeds in ensembles.items():
+        res = ensemble([done[seed] for seed in seeds])
         if not res:
             continue
         results[f"m{m}-ny{ny}"] = res

@@ -129,3 +129,59 @@ def test_analysis_modules_import_no_plotting():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          env={"PYTHONPATH": tools, "PYTHONDONTWRITEBYTECODE": "1"}, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def joined_flows(positions, pairs, kind, xs, half_width):
+    """The holding profile as it was first found: one maximum flow per cut through the whole
+    interior, the fibres beyond the band joined to a source and a sink by edges of more than
+    all springs' capacity (the oracle of the band-only graphs cuts solves side by side)."""
+    from scipy.sparse import csr_matrix
+    from scipy.sparse.csgraph import maximum_flow
+    from pyrocrack.analysis.ply import boundary_rows, intact_matrix, ply_atoms
+    ply = ply_atoms(len(positions), pairs, kind)
+    intact = intact_matrix(pairs, kind)
+    spacing = np.linalg.norm(positions[intact[:, 1]] - positions[intact[:, 0]], axis=1).mean()
+    rows, _, _ = boundary_rows(positions, pairs, kind, ply, spacing)
+    interior = ply & ~rows
+    springs = intact[interior[intact[:, 0]] & interior[intact[:, 1]]]
+    nodes = np.flatnonzero(interior)
+    index = np.full(len(positions), -1)
+    index[nodes] = np.arange(len(nodes))
+    a, b = index[springs[:, 0]], index[springs[:, 1]]
+    x = positions[nodes, 0]
+    source, sink, big = len(nodes), len(nodes) + 1, len(springs) + 1
+    profile = []
+    for x0 in xs:
+        left, right = np.flatnonzero(x < x0 - half_width), np.flatnonzero(x > x0 + half_width)
+        if not len(left) or not len(right):
+            profile.append(np.nan)
+            continue
+        tail = np.concatenate([a, b, np.full(len(left), source), right])
+        head = np.concatenate([b, a, left, np.full(len(right), sink)])
+        capacity = np.concatenate([np.ones(2 * len(a), dtype=np.int32),
+                                   np.full(len(left) + len(right), big, dtype=np.int32)])
+        graph = csr_matrix((capacity, (tail, head)), shape=(len(nodes) + 2,) * 2)
+        graph.sum_duplicates()
+        profile.append(maximum_flow(graph, source, sink).flow_value)
+    return np.asarray(profile, dtype=float)
+
+
+def test_band_graphs_side_by_side_hold_as_the_whole_interior():
+    """issue 30, item 4: each cut's flow on the graph of its band alone, many cuts in one
+    maximum_flow call, equals one flow through the whole interior per cut."""
+    rng = np.random.default_rng(4)
+    positions, pairs, kind = lattice(40, 10)
+    matrix = np.flatnonzero(kind == 1)
+    for share in (0.0, 0.15, 0.4):
+        damaged = kind.copy()
+        damaged[rng.choice(matrix, int(share * len(matrix)), replace=False)] = 2
+        xs = np.arange(-1.0, 41.0, 0.35)    # some without fibres on one side
+        for half_width in (0.4, 1.5, 4.0):
+            want = joined_flows(positions, pairs, damaged, xs, half_width)
+            got, _ = cuts.holding_profile(positions, pairs, damaged, xs, half_width)
+            np.testing.assert_array_equal(got, want)
+            assert np.isnan(want).any() and np.nanmax(want) >= (15 if share == 0 else 1)
+    # the batches: cuts solved a few at a time as all at once
+    graphs = [(np.array([[0, 2], [2, 3], [3, 1], [0, 1]]), 4), (np.zeros((0, 2), int), 2),
+              (np.array([[0, 2], [2, 1], [0, 2], [3, 1]]), 4)]
+    assert cuts.side_by_side(graphs).tolist() == [2, 0, 1]

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from pyrocrack import cli
+from pyrocrack import InputError, cli
 from pyrocrack.io import dump
 
 ATOMS = """ITEM: TIMESTEP
@@ -71,3 +71,31 @@ def test_snapshot_mistakes_are_one_line(tmp_path, capsys, text, arguments, messa
     assert cli.main(["snapshot", str(path), str(tmp_path / "s.png")] + arguments) == 1
     error = capsys.readouterr().err
     assert message in error and error.count("\n") == 1 and error.startswith("pyrocrack snapshot: ")
+
+
+def test_lattices_read_each_dump_once_for_every_step(tmp_path, monkeypatch):
+    """issue 30, item 4: dump.Lattices gives lattice_at at any step, with each dump split once,
+    and numpy's parser reads the numbers to the bits float() reads."""
+    atoms, bonds = tmp_path / "atoms", tmp_path / "bonds"
+    rng = np.random.default_rng(2)
+    xy = {step: rng.normal(size=(3, 2)) * 10.0 ** rng.integers(-8, 8, (3, 2)) for step in (0, 5)}
+    box = "ITEM: BOX BOUNDS ff ff pp\n0 1\n0 1\n-0.5 0.5\n"
+    atoms.write_text("".join(
+        f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ATOMS\n3\n{box}ITEM: ATOMS id x y\n" +
+        "".join(f"{i + 1} {x!r} {y!r}\n" for i, (x, y) in enumerate(xy[step])) for step in xy))
+    bonds.write_text("".join(
+        f"ITEM: TIMESTEP\n{step}\nITEM: NUMBER OF ENTRIES\n{1 + step // 5}\n{box}"
+        "ITEM: ENTRIES batom1 batom2 btype\n1 2 1\n" + ("2 3 2\n" if step else "")
+        for step in xy))
+    want = {step: dump.lattice_at(atoms, bonds, step) for step in (0, 5, None)}
+    splits, split = [], dump.split
+    monkeypatch.setattr(dump, "split", lambda path: splits.append(path) or split(path))
+    lattices = dump.Lattices(atoms, bonds)
+    for step, (timestep, positions, pairs, kinds) in want.items():
+        got = lattices.at(step)
+        assert got[0] == timestep and got[1].tobytes() == positions.tobytes()
+        assert got[2].tolist() == pairs.tolist() and got[3].tolist() == kinds.tolist()
+    assert splits == [atoms, bonds]
+    assert want[5][1][1:].tolist() == xy[5].tolist()    # repr's digits read back to the bit
+    with pytest.raises(InputError, match="no snapshot at step 3"):
+        lattices.at(3)

@@ -121,3 +121,64 @@ def test_a_path_does_not_pass_through_the_other_interface():
     # the least-holding path through the band crosses the ply from top to bottom near its x
     path = beside.paths[0]
     assert np.ptp(path[:, 1]) > 8 * ROW and np.ptp(path[:, 0]) < 3.0
+
+
+def set_triangles(pairs):
+    """The triangles as they were first found: each spring's two atoms' common neighbours
+    (issue 30, item 4: the oracle of the vectorised triangles)."""
+    pairs = np.unique(np.sort(pairs, axis=1), axis=0)
+    neighbours = {}
+    for a, b in pairs:
+        neighbours.setdefault(a, set()).add(b)
+        neighbours.setdefault(b, set()).add(a)
+    found = [(a, b, c) for a, b in pairs for c in neighbours[a] & neighbours[b] if c > b]
+    return np.array(found, dtype=int).reshape(-1, 3)
+
+
+def pairwise_joined(paths, spacing):
+    """joined as it was first written: every pair of paths looked at in turn."""
+    row = 0.5 * spacing * np.sqrt(3.0) / 2.0
+    group = list(range(len(paths)))
+
+    def root(i):
+        while group[i] != i:
+            i = group[i]
+        return i
+
+    for i in range(len(paths)):
+        for j in range(i + 1, len(paths)):
+            a, b = paths[i], paths[j]
+            if not len(a) or not len(b):
+                continue
+            if abs(np.median(a[:, 0]) - np.median(b[:, 0])) > (np.ptp(a[:, 0]) + np.ptp(b[:, 0])
+                                                               + 2 * spacing):
+                continue
+            near_y = np.abs(a[:, None, 1] - b[None, :, 1]) < row
+            near_x = np.abs(a[:, None, 0] - b[None, :, 0]) <= spacing
+            if np.any(near_y & near_x):
+                group[root(j)] = root(i)
+    out = {}
+    for i in range(len(paths)):
+        out.setdefault(root(i), []).append(i)
+    return list(out.values())
+
+
+def test_the_dual_graph_s_parts_are_the_loops_they_replaced():
+    """issue 30, item 4: the triangles (in their order), the costs of crossing springs and the
+    groups of paths, vectorised, as the loops found them, on a ply with broken springs (some
+    listed twice, the last one counting)."""
+    rng = np.random.default_rng(5)
+    positions, pairs, kind = lattice((12.25, 0.0, -1.0, 20.0), (27.0, 0.6, -1.0, 20.0))
+    springs = np.concatenate([pairs, pairs[rng.choice(len(pairs), 30)][:, ::-1]])
+    holds = rng.random(len(springs)) < 0.7
+    faces = through_bands.triangles(springs)
+    assert faces.tolist() == set_triangles(springs).tolist() and len(faces) > 700
+    (shared, _, _), (single, _) = through_bands.dual_edges(faces)
+    last = {tuple(p): h for p, h in zip(np.sort(springs, axis=1).tolist(), holds)}
+    for sides in (shared, single):
+        want = [1.0 if last[tuple(p)] else through_bands.BROKEN_COST for p in sides.tolist()]
+        assert through_bands.spring_cost(springs, holds, sides).tolist() == want
+    paths = [rng.normal(size=(int(rng.integers(0, 12)), 2)) * [3.0, 4.0] + [x, 0.0]
+             for x in rng.uniform(0, 40, 60)]
+    groups = through_bands.joined(paths, 1.0)
+    assert groups == pairwise_joined(paths, 1.0) and 5 < len(groups) < 55

@@ -26,6 +26,9 @@ from .ply import boundary_rows, intact_matrix, ply_atoms
 
 # the finest --pitch, in spring lengths
 MIN_PITCH = 0.05
+# the most fibres of the cuts whose flows are found together (max_flows): a few thousand
+# (Dinic's phases run over all of them; on the flagship's plies larger batches were slower)
+MAX_FLOW_NODES = 5000
 
 
 def holding_profile(positions, pairs, kind, xs, half_width, types=FLAGSHIP, progress=None):
@@ -37,27 +40,76 @@ def holding_profile(positions, pairs, kind, xs, half_width, types=FLAGSHIP, prog
     rows, _, _ = boundary_rows(positions, pairs, kind, ply, spacing, types)
     interior = ply & ~rows
     springs = intact[interior[intact[:, 0]] & interior[intact[:, 1]]]
-    nodes = np.flatnonzero(interior)
-    index = np.full(len(positions), -1)
-    index[nodes] = np.arange(len(nodes))
-    a, b = index[springs[:, 0]], index[springs[:, 1]]
-    x = positions[nodes, 0]
-    source, sink = len(nodes), len(nodes) + 1
-    big = len(springs) + 1
-    profile = []
-    for x0 in (progress(xs) if progress else xs):
-        left, right = np.flatnonzero(x < x0 - half_width), np.flatnonzero(x > x0 + half_width)
-        if not len(left) or not len(right):
-            profile.append(np.nan)
+    x = positions[:, 0]
+    x_interior = x[interior]
+    # The fibres left of the band are one node, the source, and those right of it the sink: as
+    # the same flow problem with each joined to its side by an edge no cut can afford (more
+    # than all springs), the least cut is the same, on a graph of the springs that reach into
+    # the band, found by their left ends (a spring's length to the left of the band, twice
+    # over for the rounding).
+    start = np.minimum(x[springs[:, 0]], x[springs[:, 1]])
+    order = np.argsort(start, kind="stable")
+    start = start[order]
+    longest = np.max(np.abs(x[springs[:, 0]] - x[springs[:, 1]]), initial=0.0)
+    profile = np.full(len(xs), np.nan)
+    graphs = {}    # per cut with fibres on both sides: its springs (node pairs), its node count
+    for k, x0 in enumerate(progress(xs) if progress else xs):
+        lo, hi = x0 - half_width, x0 + half_width
+        if not np.any(x_interior < lo) or not np.any(x_interior > hi):
             continue
-        tail = np.concatenate([a, b, np.full(len(left), source), right])
-        head = np.concatenate([b, a, left, np.full(len(right), sink)])
-        capacity = np.concatenate([np.ones(2 * len(a), dtype=np.int32),
-                                   np.full(len(left) + len(right), big, dtype=np.int32)])
-        graph = csr_matrix((capacity, (tail, head)), shape=(len(nodes) + 2,) * 2)
-        graph.sum_duplicates()
-        profile.append(maximum_flow(graph, source, sink).flow_value)
-    return np.asarray(profile, dtype=float), spacing
+        near = springs[order[np.searchsorted(start, lo - 2.0 * longest):
+                             np.searchsorted(start, hi, side="right")]]
+        ends = x[near]
+        in_band = (ends >= lo) & (ends <= hi)
+        fibres = np.unique(near[in_band])
+        node = np.where(ends < lo, len(fibres), len(fibres) + 1)    # the source, the sink
+        node[in_band] = np.searchsorted(fibres, near[in_band])
+        across = node[:, 0] != node[:, 1]    # a spring within the source or the sink holds nothing
+        graphs[k] = node[across], len(fibres) + 2
+    if graphs:
+        profile[list(graphs)] = max_flows(list(graphs.values()))
+    return profile, spacing
+
+
+def max_flows(graphs):
+    """The maximum flow of each graph (its springs: node pairs of capacity one both ways; its
+    node count, the last two nodes its source and its sink), MAX_FLOW_NODES nodes at a time
+    in one maximum_flow call (side_by_side)."""
+    flows, batch, size = [], [], 0
+    for k, graph in enumerate(graphs):
+        batch.append(graph)
+        size += graph[1]
+        if size > MAX_FLOW_NODES or k == len(graphs) - 1:
+            flows.append(side_by_side(batch))
+            batch, size = [], 0
+    return np.concatenate(flows)
+
+
+def side_by_side(graphs):
+    """max_flows of a few graphs in one maximum_flow call: the graphs side by side, their
+    sources fed from one more source and their sinks drained into one more sink by edges no
+    cut can afford. A maximum flow through them all is one through each (else one of them
+    would have a path to augment it), so the flow into each graph's source is its own."""
+    counts = np.array([n for _, n in graphs])
+    offset = np.cumsum(counts) - counts
+    sources, sinks = offset + counts - 2, offset + counts - 1
+    springs = np.concatenate([e + o for (e, _), o in zip(graphs, offset)])
+    source, sink = counts.sum(), counts.sum() + 1
+    unaffordable = 2 * len(springs) + 1
+    tail = np.concatenate([springs[:, 0], springs[:, 1], np.full(len(graphs), source), sinks])
+    head = np.concatenate([springs[:, 1], springs[:, 0], sources, np.full(len(graphs), sink)])
+    capacity = np.concatenate([np.ones(2 * len(springs), dtype=int),
+                               np.full(2 * len(graphs), unaffordable)])
+    flow = maximum_flow(flow_graph(tail, head, capacity, source + 2), source, sink).flow
+    return flow.getrow(source).toarray().ravel()[sources]
+
+
+def flow_graph(tail, head, capacity, count):
+    """The csr_matrix of `count` nodes with these edges, each once (the capacities of repeated
+    ones added), as maximum_flow takes it."""
+    graph = csr_matrix((capacity.astype(np.int32), (tail, head)), shape=(count, count))
+    graph.sum_duplicates()
+    return graph
 
 
 def crack_bands(xs, profile, fraction):
@@ -84,6 +136,15 @@ def analyse(atom_dump, bond_dump, step=None, half_width=None, pitch=None, types=
     (default stderr) when that is a terminal."""
     sample.check_same_run([("", atom_dump), ("", bond_dump)])
     timestep, positions, pairs, kind = dump.lattice_at(atom_dump, bond_dump, step)
+    return (timestep,) + analyse_lattice(positions, pairs, kind, half_width, pitch, types,
+                                         progress_file, bond_dump)
+
+
+def analyse_lattice(positions, pairs, kind, half_width=None, pitch=None, types=FLAGSHIP,
+                    progress_file=None, bond_dump="the bonds"):
+    """analyse for a snapshot already read (dump.lattice_at's positions, pairs and kinds): the
+    cuts' positions, the holding springs as a fraction, the ply's thickness and length.
+    bond_dump names the bonds in the messages."""
     ply = ply_atoms(len(positions), pairs, kind, types)
     if not ply.any():
         raise InputError(f"{bond_dump}: no matrix springs (btype "
@@ -120,4 +181,4 @@ def analyse(atom_dump, bond_dump, step=None, half_width=None, pitch=None, types=
                                  progress=bar("cuts: damaged"))
     reference, _ = holding_profile(positions, pairs, types.intact_of(kind), xs,
                                    half_width, types, progress=bar("cuts: undamaged"))
-    return timestep, xs, profile / reference, thickness, px.max() - px.min()
+    return xs, profile / reference, thickness, px.max() - px.min()

@@ -19,13 +19,14 @@ takes up at least `share` of half of their two contractions.
 A crack that crosses the ply at an angle spreads its opening over the bins it crosses, where
 the other rows have relaxed: each row's strain is kept (row_sums), and the rule is applied along
 inclined cuts too (cut_strain: row j read row_shift bins aside) up to an angle from the vertical;
-a crack found along several cuts is one crack (same_crack, inclined_relief_cracks), and one
+a crack found along several cuts is one crack (distinct_cracks, inclined_relief_cracks), and one
 counts only where it opens in both halves of the rows along its cut (opens_through).
 
 The dips of the load (relief_dips) are the cross-check of the issue that asked for this count:
 a dip whose load recovers on both sides to at least 1/relief times its bottom (scipy's peak
 prominence of -n).
 """
+import dataclasses
 import math
 
 import numpy as np
@@ -62,14 +63,35 @@ def axial_forces(positions, pairs, laws, types, eps, period=None):
 def bin_means(edges, lo, hi, value, period=None):
     """Per bin [edges[b], edges[b+1]): the sum of value * overlap / width (on a periodic line
     an interval past an end also covers the bins at the other end)."""
+    edges = np.asarray(edges, dtype=float)
     width = np.diff(edges)
     out = np.zeros(len(width))
+    value = np.broadcast_to(np.asarray(value, dtype=float), np.shape(lo))
     shifts = (0.0,) if period is None else (-period[1], 0.0, period[1])
+    # A bin's sum runs over every interval in its place, as numpy's pairwise sum of
+    # value * overlap over all of them (the same bits whatever the bins); only the intervals
+    # that can reach the bin (by their starts, a bin's width to spare) are weighed, the others
+    # add the zeros they always added.
+    order = np.argsort(lo, kind="stable")
+    reach = np.max(np.asarray(hi) - np.asarray(lo), initial=0.0) + np.max(width, initial=0.0)
+    terms = np.zeros(len(value))
     for shift in shifts:
         a, b = lo + shift, hi + shift
+        starts = a[order]
+        first = np.searchsorted(starts, edges[:-1] - reach)
+        last = np.searchsorted(starts, edges[1:] + reach, side="right")
+        # the intervals near each bin, bin after bin, and their overlaps with it
+        near = np.concatenate([order[f:l] for f, l in zip(first, last)])
+        of = np.repeat(np.arange(len(width)), last - first)
+        overlap = np.maximum(np.minimum(b[near], edges[of + 1]) - np.maximum(a[near], edges[of]),
+                             0.0)
+        weighed = value[near] * overlap
+        bounds = np.concatenate([[0], np.cumsum(last - first)])
         for k in range(len(width)):
-            overlap = np.clip(np.minimum(b, edges[k + 1]) - np.maximum(a, edges[k]), 0.0, None)
-            out[k] += np.sum(value * overlap) / width[k]
+            mine = near[bounds[k]:bounds[k + 1]]
+            terms[mine] = weighed[bounds[k]:bounds[k + 1]]
+            out[k] += np.sum(terms) / width[k]
+            terms[mine] = 0.0
     return out
 
 
@@ -142,50 +164,161 @@ def cut_strain(strain, shrinkage, first, last, shift, periodic=False):
     """e along the cuts of family `shift` (position at mid-height): rows first..last read
     row_shift bins aside; 0 where no row has shrinkage."""
     nbins = strain.shape[1]
+    rows = np.arange(first, last + 1)
+    at = np.arange(nbins) + row_shift(shift, rows, first, last)[:, None]    # (row, bin)
+    if periodic:
+        at %= nbins
+    on = (at >= 0) & (at < nbins)
+    at = np.clip(at, 0, nbins - 1)
     e, free = np.zeros(nbins), np.zeros(nbins)
-    for row in range(first, last + 1):
-        at = np.arange(nbins) + int(row_shift(shift, row, first, last))
-        if periodic:
-            at %= nbins
-        on = (at >= 0) & (at < nbins)
-        e[on] += strain[row, at[on]]
-        free[on] += shrinkage[row, at[on]]
+    for row_e, row_free in zip(np.where(on, strain[rows[:, None], at], 0.0),
+                               np.where(on, shrinkage[rows[:, None], at], 0.0)):
+        e += row_e    # the rows added one after the other, in their order
+        free += row_free
     return np.divide(e, free, out=np.zeros(nbins), where=free > 0)
 
 
-def same_crack(a, b, width, nbins, first, last, period_length=None):
-    """Whether cracks a, b = (first bin, last bin, x, shift) are one: their cuts come within one
-    bin plus half their widths of each other in some row."""
-    wide = [(c[1] - c[0]) % nbins + 1 for c in (a, b)]
-    reach = width * (1.0 + 0.5 * (wide[0] + wide[1]))
+def distinct_cracks(candidates, width, nbins, first, last, period_length=None):
+    """The candidates (first bin, last bin, x, shift), in their order, that are not one crack
+    with a candidate taken before them: two are one when their cuts come within one bin plus
+    half their widths of each other in some row."""
+    if not candidates:
+        return []
+    a, b, x, shift = (np.array(v) for v in zip(*candidates))
     rows = np.arange(first, last + 1)
-    d = a[2] - b[2] + width * (row_shift(a[3], rows, first, last)
-                               - row_shift(b[3], rows, first, last))
-    if period_length:
-        d = d - period_length * np.round(d / period_length)
-    return bool(np.any(np.abs(d) <= reach))
+    lowest = int(shift.min())
+    aside = np.array([row_shift(s, rows, first, last)
+                      for s in range(lowest, int(shift.max()) + 1)])[shift - lowest]
+    wide = (b - a) % nbins + 1
+    left = np.ones(len(candidates), dtype=bool)    # not yet one crack with a taken one
+    taken = []
+    for i, c in enumerate(candidates):
+        if not left[i]:
+            continue
+        taken.append(c)
+        later = i + 1 + np.flatnonzero(left[i + 1:])
+        d = x[i] - x[later, None] + width * (aside[i] - aside[later])
+        if period_length:
+            d = d - period_length * np.round(d / period_length)
+        reach = width * (1.0 + 0.5 * (wide[i] + wide[later]))
+        left[later[np.any(np.abs(d) <= reach[:, None], axis=1)]] = False
+    return taken
 
 
-def opens_through(c, strain, first, last, periodic=False):
-    """Whether crack c = (first bin, last bin, x, shift) is open in both halves of the ply's
-    rows along its cut: the span strain summed over each half's rows and the opening's bins is
+def opens_through(cracks, strain, first, last, periodic=False):
+    """Which cracks (first bin, last bin, x, shift) are open in both halves of the ply's rows
+    along their cuts: the span strain summed over each half's rows and the opening's bins is
     positive (pyrocrack_ply_load.h, opens_through). One row has no halves: true."""
-    if last <= first:
-        return True
+    if last <= first or not len(cracks):
+        return np.ones(len(cracks), dtype=bool)
     nbins = strain.shape[1]
-    bins = np.arange(c[0], c[1] + 1) if c[0] <= c[1] else np.r_[c[0]:nbins, 0:c[1] + 1]
-    middle = (first + last) // 2
-    halves = []
-    for rows in (range(first, middle + 1), range(middle + 1, last + 1)):
-        total = 0.0
-        for row in rows:
-            at = bins + int(row_shift(c[3], row, first, last))
-            if periodic:
-                at %= nbins
-            at = at[(at >= 0) & (at < nbins)]
-            total += strain[row, at].sum()
-        halves.append(total > 0.0)
-    return all(halves)
+    a, b, _, shift = (np.array(v) for v in zip(*cracks))
+    rows = np.arange(first, last + 1)
+    # each crack's bins in each row, read row_shift bins aside: a run of the row (on a
+    # periodic line of the row twice over), cut to the row's bins on a line with ends
+    start = a[:, None] + row_shift(shift[:, None], rows, first, last)    # (crack, row)
+    length = np.broadcast_to(((b - a) % nbins + 1)[:, None], start.shape)
+    if periodic:
+        start = start % nbins
+        line = np.concatenate([strain, strain], axis=1)
+    else:
+        end = np.minimum(start + length, nbins)
+        start = np.maximum(start, 0)
+        length = np.maximum(end - start, 0)
+        line = strain
+    per_row = run_reduce(np.add, line.ravel(), (rows * line.shape[1] + start).ravel(),
+                         length.ravel()).reshape(start.shape)
+    lower = (first + last) // 2 - first + 1    # the rows first..middle
+    # each half's rows added one after the other (cumsum), as the sum was always taken
+    return ((np.cumsum(per_row[:, :lower], axis=1)[:, -1] > 0.0) &
+            (np.cumsum(per_row[:, lower:], axis=1)[:, -1] > 0.0))
+
+
+@dataclasses.dataclass
+class CutFamily:
+    """The cuts of one shift: the Openings of e along them, each opening as a crack (first
+    bin, last bin, x, shift), and whether it lies inside the ply (ply beside it along its cut
+    in every row) and opens through it (opens_through)."""
+    openings: "Openings"
+    cracks: list
+    inside: np.ndarray
+    opens: np.ndarray
+
+
+class InclinedCuts:
+    """The openings along the vertical and inclined cuts of one profile, to count its cracks
+    with any thresholds (inclined_relief_cracks, cracks): the cuts' strain, their openings and
+    what the openings are weighed by do not depend on the thresholds, so each cut family is
+    read once, when a count first needs it."""
+
+    def __init__(self, strain, shrinkage, load, lo_edge, width, first, last, periodic=False):
+        self.strain, self.shrinkage, self.load = strain, shrinkage, load
+        self.lo_edge, self.width, self.first, self.last = lo_edge, width, first, last
+        self.periodic = periodic
+        self.nbins = strain.shape[1]
+        self.centres = lo_edge + (np.arange(self.nbins) + 0.5) * width
+        self._families = {}
+
+    def family(self, shift):
+        """The CutFamily of `shift` (with the load's cut criterion along the vertical cuts
+        alone)."""
+        if shift not in self._families:
+            e = cut_strain(self.strain, self.shrinkage, self.first, self.last, shift,
+                           self.periodic)
+            openings = Openings(e, self.width, self.periodic, self.load if shift == 0 else None)
+            cracks = self._as_cracks(e, openings, shift)
+            self._families[shift] = CutFamily(
+                openings, cracks, self._inside_the_ply(cracks),
+                opens_through(cracks, self.strain, self.first, self.last, self.periodic))
+        return self._families[shift]
+
+    def cracks(self, shifts, relaxed=0.5, share=0.5, cut=0.5, through=True):
+        """The counted cracks (first bin, last bin, x, shift) along the cut families -shifts to
+        shifts, as inclined_relief_cracks."""
+        candidates = []
+        for shift in range(-shifts, shifts + 1):
+            family = self.family(shift)
+            taken = family.openings.counted(relaxed, share, cut)
+            if shift != 0:
+                taken &= family.inside
+            if through:
+                taken &= family.opens
+            candidates += [family.cracks[k] for k in np.flatnonzero(taken)]
+        candidates.sort(key=lambda c: (abs(c[3]), c[3], c[2]))
+        length = self.nbins * self.width if self.periodic else None
+        cracks = distinct_cracks(candidates, self.width, self.nbins, self.first, self.last,
+                                 length)
+        return sorted(cracks, key=lambda c: c[2])
+
+    def _as_cracks(self, e, openings, shift):
+        """The openings as cracks (first bin, last bin, x, shift): x the opening's centre
+        weighted by e (its bins past the end of a periodic line read as the line twice over)."""
+        if not len(openings.ranges):
+            return []
+        a, b = (np.array(v) for v in zip(*openings.ranges))
+        wide = (b - a) % self.nbins + 1
+        e_twice = np.concatenate([e, e])
+        x_twice = np.concatenate([self.centres, self.centres + self.nbins * self.width])
+        centre = (run_reduce(np.add, e_twice * x_twice, a, wide) /
+                  run_reduce(np.add, e_twice, a, wide))
+        if self.periodic:
+            past = centre >= self.lo_edge + self.nbins * self.width
+            centre[past] -= self.nbins * self.width
+        return list(zip(a.tolist(), b.tolist(), centre.tolist(), [shift] * len(a)))
+
+    def _inside_the_ply(self, cracks):
+        """Whether ply lies beside each opening along its cut in every row (else the cut reads
+        the ply's end coming loose); a periodic ply has no ends."""
+        if self.periodic or not cracks:
+            return np.ones(len(cracks), dtype=bool)
+        a, b, _, shift = (np.array(v) for v in zip(*cracks))
+        rows = np.arange(self.first, self.last + 1)
+        aside = row_shift(shift[:, None], rows, self.first, self.last)
+        before, after = a[:, None] + aside - 1, b[:, None] + aside + 1    # (crack, row)
+        on_line = (before.min(axis=1) >= 0) & (after.max(axis=1) < self.nbins)
+        beside = ((self.shrinkage[rows, np.clip(before, 0, self.nbins - 1)] > 0) &
+                  (self.shrinkage[rows, np.clip(after, 0, self.nbins - 1)] > 0))
+        return on_line & beside.all(axis=1)
 
 
 def inclined_relief_cracks(strain, shrinkage, load, lo_edge, width, first, last, shifts,
@@ -193,50 +326,10 @@ def inclined_relief_cracks(strain, shrinkage, load, lo_edge, width, first, last,
     """The counted cracks (first bin, last bin, x, shift) along vertical cuts (with the load's
     cut criterion) and inclined ones (the strain alone), taken vertical first, then by growing
     inclination (the lower shift first, along x within a family), a crack already taken along
-    another cut left out; sorted by x."""
-    nbins = strain.shape[1]
-    centres = lo_edge + (np.arange(nbins) + 0.5) * width
-    length = nbins * width if periodic else None
-
-    def found(e, n, shift):
-        ranges, _, counted = relief_cracks(e, width, relaxed, share, periodic=periodic, load=n,
-                                           cut=cut)
-        out = []
-        for (a, b), is_crack in zip(ranges, counted):
-            if not is_crack:
-                continue
-            bins = np.arange(a, b + 1) if a <= b else np.r_[a:nbins, 0:b + 1]
-            x = np.where(bins < a, centres[bins] + nbins * width, centres[bins])
-            centre = float(np.sum(e[bins] * x) / np.sum(e[bins]))
-            if periodic and centre >= lo_edge + nbins * width:
-                centre -= nbins * width
-            out.append((int(a), int(b), centre, shift))
-        return out
-
-    def inside_the_ply(c):
-        """Ply beside the opening along its cut in every row (else the cut reads the ply's
-        end coming loose); a periodic ply has no ends."""
-        if periodic:
-            return True
-        rows = np.arange(first, last + 1)
-        aside = row_shift(c[3], rows, first, last)
-        before, after = c[0] + aside - 1, c[1] + aside + 1
-        if before.min() < 0 or after.max() >= nbins:
-            return False
-        return bool(np.all(shrinkage[rows, before] > 0) and np.all(shrinkage[rows, after] > 0))
-
-    candidates = []
-    for shift in range(-shifts, shifts + 1):
-        e = cut_strain(strain, shrinkage, first, last, shift, periodic)
-        candidates += [c for c in found(e, load if shift == 0 else np.zeros(nbins), shift)
-                       if (shift == 0 or inside_the_ply(c))
-                       and (not through or opens_through(c, strain, first, last, periodic))]
-    candidates.sort(key=lambda c: (abs(c[3]), c[3], c[2]))
-    cracks = []
-    for c in candidates:
-        if not any(same_crack(o, c, width, nbins, first, last, length) for o in cracks):
-            cracks.append(c)
-    return sorted(cracks, key=lambda c: c[2])
+    another cut left out; sorted by x. To count one profile with several thresholds, keep its
+    InclinedCuts."""
+    return InclinedCuts(strain, shrinkage, load, lo_edge, width, first, last,
+                        periodic).cracks(shifts, relaxed, share, cut, through)
 
 
 def debonds(intact, broken, width, periodic=False):
@@ -346,44 +439,86 @@ def strain_profile(positions, pairs, types, laws, eps, matrix, broken, edges, pe
     return np.where(covered > 0, e, np.nan)
 
 
+def run_reduce(function, values, first, length, empty=0.0):
+    """function.reduce(values[a:a + n]) of each run (first a, length n; `empty` where n is 0),
+    to the bit as over the slices one by one: the runs of one length are reduced as the rows
+    of one array, each row as numpy reduces a slice (a sum pairwise in the same order)."""
+    first, length = np.asarray(first, dtype=int), np.asarray(length, dtype=int)
+    out = np.full(len(first), empty, dtype=float)
+    # the runs by length, cut where the length changes
+    by_length = np.argsort(length, kind="stable")
+    sorted_length = length[by_length]
+    cuts = np.flatnonzero(np.diff(sorted_length)) + 1
+    for lo, hi in zip(np.r_[0, cuts], np.r_[cuts, len(length)]):
+        if hi > lo and sorted_length[lo] > 0:
+            these = by_length[lo:hi]
+            runs = first[these, None] + np.arange(sorted_length[lo])
+            out[these] = function.reduce(values[runs], axis=1)
+    return out
+
+
 def relief_cracks(e, width, relaxed=0.5, share=0.5, periodic=False, load=None, cut=0.5):
     """Bin ranges (first, last) of the openings of e, their sizes (in lengths of ply), and which
     are segmentation cracks: (ranges, opening, counted). With the load fraction per bin, an
     opening whose least load is at most `cut` of the most load of both stretches beside it is
     relieving too."""
-    e = np.asarray(e, dtype=float)
-    n = np.zeros_like(e) if load is None else np.asarray(load, dtype=float)
-    shift = 0
-    if periodic:
-        closed = np.flatnonzero(~(e > 0))
-        if not len(closed):
-            return [], np.array([]), np.array([], dtype=bool)
-        shift = closed[0]
-        e, n = np.roll(e, -shift), np.roll(n, -shift)
-    is_open = np.concatenate([[False], e > 0, [False]]).astype(int)
-    starts = np.flatnonzero(np.diff(is_open) == 1)
-    ends = np.flatnonzero(np.diff(is_open) == -1)          # one past the last open bin
-    opening = np.array([e[a:b].sum() * width for a, b in zip(starts, ends)])
-    through = np.array([n[a:b].min() for a, b in zip(starts, ends)])
-    cuts = np.concatenate([[0], np.column_stack([starts, ends]).ravel(), [len(e)]])
-    pieces = [slice(cuts[2 * k], cuts[2 * k + 1]) for k in range(len(starts) + 1)]
-    strain = [e[p] for p in pieces]
-    carried = [n[p] for p in pieces]
-    if periodic and len(starts):
-        strain[0] = strain[-1] = np.concatenate([strain[-1], strain[0]])
-        carried[0] = carried[-1] = np.concatenate([carried[-1], carried[0]])
-    contraction = np.array([-p.sum() * width for p in strain])
-    least = np.array([p.min() if len(p) else np.inf for p in strain])
-    most = np.array([p.max() if len(p) else -np.inf for p in carried])
-    present = np.array([len(p) > 0 for p in strain])
-    beside = present[:-1] & present[1:]
-    takes_share = opening >= share * 0.5 * (contraction[:-1] + contraction[1:])
-    relieved = (least[:-1] <= -relaxed) & (least[1:] <= -relaxed)
-    flank = np.minimum(most[:-1], most[1:])
-    cut_through = (flank > 0) & (through <= cut * flank) if load is not None else False
-    counted = beside & takes_share & (relieved | cut_through)
-    ranges = [((a + shift) % len(e), (b - 1 + shift) % len(e)) for a, b in zip(starts, ends)]
-    return ranges, opening, counted
+    openings = Openings(e, width, periodic, load)
+    return openings.ranges, openings.opening, openings.counted(relaxed, share, cut)
+
+
+class Openings:
+    """The openings (runs of e > 0) of a profile and the stretches beside them, measured for
+    relief_cracks' thresholds (counted), which do not change them."""
+
+    def __init__(self, e, width, periodic=False, load=None):
+        e = np.asarray(e, dtype=float)
+        n = None if load is None else np.asarray(load, dtype=float)
+        shift = 0
+        if periodic:
+            closed = np.flatnonzero(~(e > 0))
+            if not len(closed):
+                self.ranges, self.opening = [], np.array([])
+                return
+            shift = closed[0]
+            e = np.roll(e, -shift)
+            n = None if n is None else np.roll(n, -shift)
+        is_open = np.concatenate([[False], e > 0, [False]]).astype(int)
+        starts = np.flatnonzero(np.diff(is_open) == 1)
+        ends = np.flatnonzero(np.diff(is_open) == -1)          # one past the last open bin
+        self.opening = run_reduce(np.add, e, starts, ends - starts) * width
+        # the stretches before, between and after the openings; on a periodic line the one
+        # across the ends is the first and the last (read from the profile twice over)
+        first = np.concatenate([[0], ends])
+        past = np.concatenate([starts, [len(e)]])
+        if periodic and len(starts):
+            first[0], past[0] = first[-1], len(e) + starts[0]
+            past[-1] = past[0]
+        length = past - first
+        twice = (lambda v: np.concatenate([v, v])) if periodic else (lambda v: v)
+        self.contraction = -run_reduce(np.add, twice(e), first, length) * width
+        self.least = run_reduce(np.minimum, twice(e), first, length, empty=np.inf)
+        self.present = length > 0
+        # the load's cut criterion (load given): the least load of each opening, the most of
+        # each stretch
+        self.with_load = n is not None
+        if self.with_load:
+            self.through = run_reduce(np.minimum, n, starts, ends - starts)
+            self.most = run_reduce(np.maximum, twice(n), first, length, empty=-np.inf)
+        self.ranges = [((a + shift) % len(e), (b - 1 + shift) % len(e))
+                       for a, b in zip(starts, ends)]
+
+    def counted(self, relaxed=0.5, share=0.5, cut=0.5):
+        """Which openings are segmentation cracks with these thresholds (relief_cracks)."""
+        if not len(self.ranges):
+            return np.array([], dtype=bool)
+        beside = self.present[:-1] & self.present[1:]
+        takes_share = self.opening >= share * 0.5 * (self.contraction[:-1] +
+                                                     self.contraction[1:])
+        relieving = (self.least[:-1] <= -relaxed) & (self.least[1:] <= -relaxed)
+        if self.with_load:    # or cut through: its least load at most `cut` of the flanks'
+            flank = np.minimum(self.most[:-1], self.most[1:])
+            relieving |= (flank > 0) & (self.through <= cut * flank)
+        return beside & takes_share & relieving
 
 
 def crack_runs(rows):

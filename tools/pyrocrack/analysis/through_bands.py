@@ -42,18 +42,25 @@ BROKEN_COST = 1e-6
 
 
 def triangles(pairs):
-    """The lattice's triangles (atom triples, sorted) of the springs `pairs`."""
-    pairs = np.unique(np.sort(pairs, axis=1), axis=0)
-    neighbours = {}
-    for a, b in pairs:
-        neighbours.setdefault(a, set()).add(b)
-        neighbours.setdefault(b, set()).add(a)
-    found = []
-    for a, b in pairs:
-        for c in neighbours[a] & neighbours[b]:
-            if c > b:
-                found.append((a, b, c))
-    return np.array(found, dtype=int).reshape(-1, 3)
+    """The lattice's triangles (atom triples, sorted) of the springs `pairs`, in the order of
+    their sorted first two atoms."""
+    pairs = np.sort(pairs, axis=1)
+    n = int(pairs.max(initial=0)) + 1
+    keys = np.unique(pairs[:, 0] * n + pairs[:, 1])
+    pairs = np.column_stack([keys // n, keys % n])       # (a, b), a < b, sorted
+    # each spring (a, b) with each spring (b, c) from its second atom (c > b): a triangle if
+    # (a, c) is a spring too
+    after = np.searchsorted(pairs[:, 0], np.arange(n + 1))    # where the springs (b, .) begin
+    count = after[pairs[:, 1] + 1] - after[pairs[:, 1]]       # how many from each second atom
+    spring = np.repeat(np.arange(len(pairs)), count)
+    offset = np.arange(len(spring)) - np.repeat(np.cumsum(count) - count, count)
+    a, b = pairs[spring, 0], pairs[spring, 1]
+    c = pairs[after[b] + offset, 1]
+    want = a * n + c
+    found = np.searchsorted(keys, want)
+    closed = found < len(keys)
+    closed[closed] = keys[found[closed]] == want[closed]
+    return np.column_stack([a, b, c])[closed].reshape(-1, 3)
 
 
 def dual_edges(faces):
@@ -95,10 +102,9 @@ def dual_graph(positions, springs, holds, spacing):
     with edges out of them only, and an edge across each spring costing 1 if it is intact:
     (graph, triangles, top, bottom)."""
     faces = triangles(springs)
-    key = {tuple(p): h for p, h in zip(np.sort(springs, axis=1).tolist(), holds)}
     (shared, t1, t2), (single, t0) = dual_edges(faces)
-    cost = np.array([1.0 if key[tuple(p)] else BROKEN_COST for p in shared.tolist()])
-    edge_cost = np.array([1.0 if key[tuple(p)] else BROKEN_COST for p in single.tolist()])
+    cost = spring_cost(springs, holds, shared)
+    edge_cost = spring_cost(springs, holds, single)
     ends = positions[single]
     along_row = np.abs(ends[:, 1, 1] - ends[:, 0, 1]) < 0.25 * spacing    # the ends: diagonal
     below = positions[faces[t0]].mean(axis=1)[:, 1] < ends[:, :, 1].mean(axis=1)
@@ -112,6 +118,17 @@ def dual_graph(positions, springs, holds, spacing):
     head = np.concatenate([t2, t1, t0[at_top], t0[at_bottom]])
     weight = np.concatenate([cost, cost, edge_cost[at_top], edge_cost[at_bottom]])
     return csr_matrix((weight, (tail, head)), shape=(n + 2, n + 2)), faces, top, bottom
+
+
+def spring_cost(springs, holds, sides):
+    """What crossing each of `sides` (atom pairs, sorted, each one of `springs`) costs: 1 if
+    the spring holds (the last of `springs` with its atoms), else BROKEN_COST."""
+    ordered = np.sort(springs, axis=1)
+    n = int(ordered.max(initial=0)) + 1
+    keys = ordered[:, 0] * n + ordered[:, 1]
+    order = np.argsort(keys, kind="stable")
+    at = order[np.searchsorted(keys[order], sides[:, 0] * n + sides[:, 1], side="right") - 1]
+    return np.where(np.asarray(holds)[at], 1.0, BROKEN_COST)
 
 
 def holding_profile(positions, pairs, kind, edges, types=FLAGSHIP):
@@ -139,7 +156,15 @@ def holding_profile(positions, pairs, kind, edges, types=FLAGSHIP):
 
 
 def path_of(state, b):
-    """The centres (x, y) of the triangles of the least-holding path through bin b, top first."""
+    """The centres (x, y) of the triangles of the least-holding path through bin b, top first
+    (kept in the state: bands_in draws the same paths at each threshold)."""
+    drawn = state.setdefault("paths", {})
+    if b not in drawn:
+        drawn[b] = _walked(state, b)
+    return drawn[b]
+
+
+def _walked(state, b):
     def walk(source):
         face, out = state["best"][b], []
         while face >= 0 and face not in (state["top"], state["bottom"]):
@@ -237,17 +262,20 @@ def joined(paths, spacing):
             i = group[i]
         return i
 
-    for i in range(len(paths)):
-        for j in range(i + 1, len(paths)):
-            a, b = paths[i], paths[j]
-            if not len(a) or not len(b):
-                continue
-            if abs(np.median(a[:, 0]) - np.median(b[:, 0])) > np.ptp(a[:, 0]) + np.ptp(b[:, 0]) + 2 * spacing:
-                continue
-            near_y = np.abs(a[:, None, 1] - b[None, :, 1]) < row
-            near_x = np.abs(a[:, None, 0] - b[None, :, 0]) <= spacing
-            if np.any(near_y & near_x):
-                group[root(j)] = root(i)
+    # two paths whose x ranges are far apart (their medians further than their extents and two
+    # spacings) are not looked at point by point
+    drawn = np.array([len(p) > 0 for p in paths], dtype=bool)
+    median = np.array([np.median(p[:, 0]) if len(p) else np.nan for p in paths])
+    extent = np.array([np.ptp(p[:, 0]) if len(p) else np.nan for p in paths])
+    reach = extent[:, None] + extent[None, :] + 2 * spacing
+    apart = np.abs(median[:, None] - median[None, :]) > reach
+    near = drawn[:, None] & drawn[None, :] & ~apart
+    for i, j in zip(*np.nonzero(np.triu(near, 1))):
+        a, b = paths[i], paths[j]
+        near_y = np.abs(a[:, None, 1] - b[None, :, 1]) < row
+        near_x = np.abs(a[:, None, 0] - b[None, :, 0]) <= spacing
+        if np.any(near_y & near_x):
+            group[root(j)] = root(i)
     out = {}
     for i in range(len(paths)):
         out.setdefault(root(i), []).append(i)

@@ -53,9 +53,12 @@ def parse(path, snapshot):
     "ITEM: ATOMS" or "ITEM: ENTRIES", `data` a float array of shape (rows, len(columns))."""
     step, lines, header = snapshot
     columns = lines[header].split()[2:]
+    rows = lines[header + 1:]
+    if not rows:
+        return step, columns, np.empty((0, len(columns)))
     try:
-        data = np.array([line.split() for line in lines[header + 1:]], dtype=float)
-        return step, columns, data.reshape(len(lines) - header - 1, len(columns))
+        data = np.loadtxt(rows, dtype=float, comments=None, ndmin=2)    # numpy's C parser
+        return step, columns, data.reshape(len(rows), len(columns))
     except ValueError:
         raise InputError(f"{path}: the snapshot of step {step} has rows that are not "
                          f"{len(columns)} numbers") from None
@@ -83,12 +86,11 @@ def box_of(snapshot):
 def snapshot_at(path, step=None, box=False):
     """The snapshot at `step` (default: the last one); InputError if the dump lacks it. With
     box, also its box bounds (box_of)."""
-    chosen = _chosen(path, step)
+    chosen = _chosen(path, split(path), step)
     return (parse(path, chosen), box_of(chosen)) if box else parse(path, chosen)
 
 
-def _chosen(path, step):
-    snapshots = split(path)
+def _chosen(path, snapshots, step):
     chosen = [s for s in snapshots if step is None or s[0] == step]
     if not chosen:
         steps = [s[0] for s in snapshots]
@@ -115,15 +117,32 @@ def lattice_at(atom_dump, bond_dump, step=None):
     """One timestep of an atom dump (id x y; default its last) and the bond dump (batom1 batom2
     btype) at the same step: the timestep, the positions indexed by atom ID (NaN for IDs not in
     the dump), the bonds' atom pairs and their types."""
-    atoms, atom_box = snapshot_at(atom_dump, step, box=True)
-    bonds, bond_box = snapshot_at(bond_dump, atoms[0], box=True)
-    check_boxes(atoms[0], [(atom_dump, atom_box), (bond_dump, bond_box)])
-    atom = columns(atom_dump, atoms, ["id", "x", "y"])
-    bond = columns(bond_dump, bonds, ["batom1", "batom2", "btype"])
-    positions = positions_by_id(atom)
-    pairs = np.column_stack([bond["batom1"], bond["batom2"]]).astype(int)
-    check_atoms(positions, pairs, atom_dump, bond_dump, atoms[0])
-    return atoms[0], positions, pairs, bond["btype"].astype(int)
+    return Lattices(atom_dump, bond_dump).at(step)
+
+
+class Lattices:
+    """lattice_at of an atom dump and a bond dump at any of their steps, each dump read once."""
+
+    def __init__(self, atom_dump, bond_dump):
+        self.atom_dump, self.bond_dump = atom_dump, bond_dump
+        self.atom_snapshots, self.bond_snapshots = split(atom_dump), None
+
+    def at(self, step=None):
+        """lattice_at(atom_dump, bond_dump, step)."""
+        atom_snapshot = _chosen(self.atom_dump, self.atom_snapshots, step)
+        atoms = parse(self.atom_dump, atom_snapshot)
+        if self.bond_snapshots is None:    # read once the atom dump has the step
+            self.bond_snapshots = split(self.bond_dump)
+        bond_snapshot = _chosen(self.bond_dump, self.bond_snapshots, atoms[0])
+        bonds = parse(self.bond_dump, bond_snapshot)
+        check_boxes(atoms[0], [(self.atom_dump, box_of(atom_snapshot)),
+                               (self.bond_dump, box_of(bond_snapshot))])
+        atom = columns(self.atom_dump, atoms, ["id", "x", "y"])
+        bond = columns(self.bond_dump, bonds, ["batom1", "batom2", "btype"])
+        positions = positions_by_id(atom)
+        pairs = np.column_stack([bond["batom1"], bond["batom2"]]).astype(int)
+        check_atoms(positions, pairs, self.atom_dump, self.bond_dump, atoms[0])
+        return atoms[0], positions, pairs, bond["btype"].astype(int)
 
 
 def positions_by_id(atom):
