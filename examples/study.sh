@@ -21,9 +21,19 @@ scene_folder() {
   echo "$runs/nx$nx-m$m-ny$ny$tag"
 }
 
+# sweep OUT NAME "VALUES" [ensemble options...]: one `pyrocrack ensemble --sweep` of the flagship
+# deck over the VALUES of NAME into OUT, JOBS samples at a time drawn from all its ensembles in
+# the order of VALUES (the costliest first keeps both cores busy to the end: one ensemble after
+# the other left a core idle while the last ran alone)
+sweep() {
+  out=$1 name=$2 values=$3
+  shift 3
+  "$bin/pyrocrack" ensemble ../pyrolysis/in.pyrolysis --lmp "$bin/lmp" --seeds "$seeds" \
+    --var nx="$nx" --sweep "$name=$(echo $values | tr ' ' ,)" --jobs "$jobs" --out "$out" "$@"
+}
+
 # run_scenes NAME "VALUES" OTHER=VALUE [deck options...]: the store's ensembles over m or ny (NAME,
-# its VALUES), the other one fixed, as one sweep of `pyrocrack ensemble` that runs JOBS samples at
-# a time drawn from all of them (the costliest first keeps both cores busy to the end)
+# its VALUES), the other one fixed
 run_scenes() {
   name=$1 values=$2 other=$3
   shift 3
@@ -32,9 +42,7 @@ run_scenes() {
     ny) out=$(scene_folder "${other#m=}" "{ny}" "$@") ;;
     *) echo "study.sh: run_scenes sweeps m or ny, not $name" >&2; exit 1 ;;
   esac
-  "$bin/pyrocrack" ensemble ../pyrolysis/in.pyrolysis --lmp "$bin/lmp" --seeds "$seeds" \
-    --var nx="$nx" --var "$other" --sweep "$name=$(echo $values | tr ' ' ,)" --jobs "$jobs" \
-    --out "$out" "$@"
+  sweep "$out" "$name" "$values" --var "$other" "$@"
 }
 
 # launch [ensemble options...]: one `pyrocrack ensemble` of the flagship deck in the background,
@@ -48,15 +56,11 @@ launch() {
   return 0
 }
 
-# run_ensembles NAME "VALUES" [ensemble options...]: runs/NAME<value> with -var NAME <value>, one
-# sweep of `pyrocrack ensemble` that runs JOBS samples at a time, drawn from all the ensembles in
-# the order of VALUES (the costliest first keeps both cores busy to the end: one ensemble after
-# the other left a core idle while the last ran alone)
+# run_ensembles NAME "VALUES" [ensemble options...]: runs/NAME<value> with -var NAME <value>
 run_ensembles() {
   name=$1 values=$2
   shift 2
-  "$bin/pyrocrack" ensemble ../pyrolysis/in.pyrolysis --lmp "$bin/lmp" --seeds "$seeds" \
-    --var nx="$nx" --sweep "$name=$(echo $values | tr ' ' ,)" --jobs "$jobs" --out runs "$@"
+  sweep runs "$name" "$values" "$@"
 }
 
 # in_turn COMMAND...: runs it in the background, JOBS commands at a time; finish_turns waits
@@ -72,11 +76,10 @@ finish_turns() {
   pids=""
 }
 
-# figures NAME "VALUES" [FOLDERS]: crackdist.png, porosity.png (with CSVs) and a snapshot per value
-# of the first seed, from the ensembles runs/NAME<value> or FOLDERS with {NAME} replaced by each
-# value
+# figures NAME "VALUES" FOLDERS: crackdist.png, porosity.png (with CSVs) and a snapshot per value
+# of the first seed, from the ensembles FOLDERS with {NAME} replaced by each value
 figures() {
-  name=$1 values=$2 template=${3:-runs/$name\{$name\}}
+  name=$1 values=$2 template=$3
   folders="" labels=""
   for value in $values; do
     folders="$folders $(echo "$template" | sed "s/{$name}/$value/")"

@@ -408,7 +408,6 @@ void ComputeCrackCluster::build_lattice(bigint maxtag, crack::LocalLattice &latt
   lattice.vertex_owned.resize(nall);
   for (int i = 0; i < nall; ++i) lattice.vertex_owned[i] = i < nlocal;
   const bool newton_bond = force->newton_bond;
-  take_map();
   for (int i = 0; i < nall; ++i) {
     if (local_index(tag[i]) != i) continue;
     for (int m = 0; m < nstored[i]; ++m) {

@@ -337,18 +337,10 @@ double ComputePly::spring_delta(int i, int j, double *delta, int &from) const
   const tagint *tag = atom->tag;
   from = tag[i] < tag[j] ? i : j;
   const int to = from == i ? j : i;
+  // closest_image() has the same signature in every supported LAMMPS version
+  double image[3];
   double **x = atom->x;
-  const double *xi = x[from], *xj = x[to];
-  double image[3] = {xj[0], xj[1], xj[2]};
-  // closest_image() leaves a difference along a dimension without periodicity (and a zero one)
-  // as it is: its answer without the call, for the scene's box (f f p with every z = 0)
-  if (domain->triclinic || domain->xperiodic || domain->yperiodic ||
-      (domain->zperiodic && xj[2] != xi[2])) {
-    // closest_image() has the same signature in every supported LAMMPS version
-    domain->closest_image(xi, xj, image);
-  } else {
-    for (int d = 0; d < 3; ++d) image[d] = xi[d] + (xj[d] - xi[d]);
-  }
-  for (int d = 0; d < 3; ++d) delta[d] = image[d] - xi[d];
+  domain->closest_image(x[from], x[to], image);
+  for (int d = 0; d < 3; ++d) delta[d] = image[d] - x[from][d];
   return std::sqrt(delta[0] * delta[0] + delta[1] * delta[1] + delta[2] * delta[2]);
 }

@@ -60,7 +60,6 @@ class ComputePly : public Compute {
   int side_bit[NSIDES];
   double thickness_user, length_user;    // 0: measured
   bool periodic_x;
-  mutable int *map_array = nullptr;    // take_map()'s
 
   // The keywords: each parser reads its keyword at arg[iarg] and what follows, and moves iarg
   // on. The table holds the shared keywords (matrix, interface, top, bottom, left, right,
@@ -93,11 +92,9 @@ class ComputePly : public Compute {
   double spring_delta(int i, int j, double *delta, int &from) const;
   // the local index of atom ID `tag` (-1: none here): Atom::map's answer without its virtual
   // call where the map is an array (an analysis looks up every bond's atoms)
-  int local_index(tagint tag) const { return map_array ? map_array[tag] : atom->map(tag); }
-  // before a pass of local_index(): the map as it is now
-  void take_map() const
+  int local_index(tagint tag) const
   {
-    map_array = atom->map_style == Atom::MAP_ARRAY ? atom->get_map_array() : nullptr;
+    return atom->map_style == Atom::MAP_ARRAY ? atom->get_map_array()[tag] : atom->map(tag);
   }
   int class_of(int type) const { return type > 0 ? edge_class[type] : OTHER; }
   // "top", "bottom", "left", "right", and the side a keyword names (-1: none)

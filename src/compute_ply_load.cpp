@@ -361,7 +361,6 @@ void ComputePlyLoad::deposit_owned_springs(double *sums)
   const int *mask = atom->mask;
   const tagint *tag = atom->tag;
   const bool newton_bond = force->newton_bond;
-  take_map();
   for (int i = 0; i < atom->nlocal; ++i) {
     for (int m = 0; m < atom->num_bond[i]; ++m) {
       const tagint partner = atom->bond_atom[i][m];
